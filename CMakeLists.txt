@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.16)
+project(icedem VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ICEDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+# Kokkos: an installed one, one named by -DKokkos_ROOT, or the one tools/setup.sh built.
+if(NOT Kokkos_ROOT AND NOT DEFINED ENV{Kokkos_ROOT})
+  list(APPEND CMAKE_PREFIX_PATH ${CMAKE_CURRENT_SOURCE_DIR}/.cache/kokkos-openmp)
+endif()
+find_package(Kokkos REQUIRED)
+message(STATUS "icedem: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}")
+kokkos_check(DEVICES OpenMP RETURN_VALUE icedem_has_openmp)
+set(ICEDEM_CUDA OFF)
+if(Kokkos_ENABLE_CUDA)
+  set(ICEDEM_CUDA ON)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+set(HDF5_USE_STATIC_LIBRARIES ON)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+# Files that include toml++ or CLI11 and no Kokkos header: compiled by the host compiler.
+function(icedem_host_only)
+  if(ICEDEM_CUDA)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "--host-only")
+  endif()
+endfunction()
+
+add_library(icedem_config STATIC src/config/CaseFile.cpp)
+target_include_directories(icedem_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(icedem_config PRIVATE tomlplusplus::tomlplusplus)
+icedem_host_only(src/config/CaseFile.cpp)
+
+add_library(icedem_core STATIC
+  src/sim/Simulation.cpp
+  src/geometry/Builders.cpp
+  src/app/RunCommand.cpp)
+target_include_directories(icedem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config Eigen3::Eigen)
+
+add_executable(icedem src/app/main.cpp)
+target_link_libraries(icedem PRIVATE icedem_core CLI11::CLI11)
+icedem_host_only(src/app/main.cpp)
+
+if(ICEDEM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

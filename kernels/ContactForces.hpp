@@ -1,0 +1,69 @@
+#pragma once
+/// \brief Particle-particle contact forces over the candidate list, gathered per particle
+/// (kernel "icedem::contacts"); pairs joined by an intact bond are skipped. Adds to f and t.
+#include "State.hpp"
+#include "models/ContactLaw.hpp"
+
+namespace icedem {
+
+/// \brief True when i and j share an intact bond.
+KOKKOS_INLINE_FUNCTION bool intactBondBetween(const BondState &bs, int i, int j) {
+  for (int s = 0; s < bs.capacity; ++s) {
+    const int p = bs.partner(i, s);
+    if (p < 0) return false;
+    if (p == j) return bs.intact(i, s) != 0;
+  }
+  return false;
+}
+
+/// \brief Contact of spheres a and b (canonical order) with tangential history h.
+KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const ContactLaw &law, int a, int b,
+                                                const Vec3 &h, double dt, bool &touching) {
+  const Vec3 xa = load3(ps.x, a), xb = load3(ps.x, b);
+  const double ra = ps.radius(a), rb = ps.radius(b);
+  const Vec3 d = xb - xa;
+  const double dist = norm(d);
+  const double overlap = ra + rb - dist;
+  touching = overlap > 0.0 && dist > 0.0;
+  if (!touching) return ContactForce{};
+  const Vec3 n = (1.0 / dist) * d;
+  const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
+  const Vec3 vRel = (load3(ps.v, b) + cross(load3(ps.w, b), -lb * n)) - (load3(ps.v, a) + cross(load3(ps.w, a), la * n));
+  const double ma = ps.mass(a), mb = ps.mass(b);
+  return evaluateContact(law, law.normalStiffness(ra, rb), ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb);
+}
+
+inline void computeContactForces(const ParticleState &ps, const BondState &bs, const ContactState &cs,
+                                 const ContactLaw &law, double dt) {
+  const int cap = cs.capacity;
+  Kokkos::parallel_for(
+      "icedem::contacts", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+        Vec3 f, t;
+        const int count = cs.count(i) < cap ? cs.count(i) : cap;
+        const int idI = ps.id(i);
+        for (int s = 0; s < count; ++s) {
+          const int j = cs.partner(i, s);
+          if (intactBondBetween(bs, i, j)) {
+            store3(cs.history, i, s, Vec3{});
+            continue;
+          }
+          const bool iIsA = idI < ps.id(j);
+          bool touching = false;
+          const ContactForce r = iIsA ? pairContact(ps, law, i, j, load3(cs.history, i, s), dt, touching)
+                                      : pairContact(ps, law, j, i, load3(cs.history, i, s), dt, touching);
+          store3(cs.history, i, s, r.history);
+          if (!touching) continue;
+          if (iIsA) {
+            f += r.forceOnA;
+            t += r.torqueOnA;
+          } else {
+            f -= r.forceOnA;
+            t += r.torqueOnB;
+          }
+        }
+        add3(ps.f, i, f);
+        add3(ps.t, i, t);
+      });
+}
+
+} // namespace icedem

@@ -1,0 +1,143 @@
+#pragma once
+/// \brief Cell binning (cell key, Kokkos::BinSort) and the permutation of every particle array
+/// and bond row into cell order (kernels "icedem::cell_keys", "icedem::cell_offsets",
+/// "icedem::sort_permute").
+#include "State.hpp"
+#include <Kokkos_Sort.hpp>
+
+namespace icedem {
+
+/// \brief Uniform grid of cubic cells over a box.
+struct CellGrid {
+  double ox = 0, oy = 0, oz = 0, invSize = 1;
+  int nx = 1, ny = 1, nz = 1;
+
+  KOKKOS_INLINE_FUNCTION int coord(double v, double o, int nd) const {
+    int c = int((v - o) * invSize);
+    return c < 0 ? 0 : (c >= nd ? nd - 1 : c);
+  }
+  KOKKOS_INLINE_FUNCTION int cellOf(double x, double y, double z) const {
+    return (coord(z, oz, nz) * ny + coord(y, oy, ny)) * nx + coord(x, ox, nx);
+  }
+  long long cells() const { return (long long)nx * ny * nz; }
+};
+
+using KeyView = Kokkos::View<long long *, MemSpace>;
+
+/// \brief Particles binned into cells: `order(k)` is the k-th particle in (cell, id) order and
+/// particles of cell c are order(cellStart(c)) ... order(cellEnd(c) - 1).
+struct CellList {
+  CellGrid grid;
+  KeyView keys;
+  IntView cell, order, cellStart, cellEnd;
+};
+
+/// \brief Bins the particles: key = cell * n + id (unique, so the order is unique), BinSort by
+/// key with sorting inside bins, then the start and end of every cell.
+inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellList &cl) {
+  const int n = ps.n;
+  cl.grid = grid;
+  if ((int)cl.keys.extent(0) != n) {
+    cl.keys = KeyView("icedem::cellKey", n);
+    cl.cell = IntView("icedem::cellOfParticle", n);
+  }
+  const long long ncell = grid.cells();
+  if ((long long)cl.cellStart.extent(0) != ncell) {
+    cl.cellStart = IntView("icedem::cellStart", ncell);
+    cl.cellEnd = IntView("icedem::cellEnd", ncell);
+  }
+  auto x = ps.x;
+  auto id = ps.id;
+  auto keys = cl.keys;
+  auto cell = cl.cell;
+  Kokkos::parallel_for(
+      "icedem::cell_keys", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        const int c = grid.cellOf(x(i, 0), x(i, 1), x(i, 2));
+        cell(i) = c;
+        keys(i) = (long long)c * n + id(i);
+      });
+  using Op = Kokkos::BinOp1D<KeyView>;
+  const long long maxKey = ncell * (long long)n;
+  Kokkos::BinSort<KeyView, Op> sorter(keys, Op((int)ncell, 0LL, maxKey), true);
+  sorter.create_permute_vector();
+  if ((int)cl.order.extent(0) != n) cl.order = IntView("icedem::cellOrder", n);
+  {
+    const auto permutation = sorter.get_permute_vector();
+    auto order = cl.order;
+    Kokkos::parallel_for(
+        "icedem::cell_order", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { order(k) = int(permutation(k)); });
+  }
+  Kokkos::deep_copy(cl.cellStart, 0);
+  Kokkos::deep_copy(cl.cellEnd, 0);
+  auto order = cl.order;
+  auto cellStart = cl.cellStart;
+  auto cellEnd = cl.cellEnd;
+  Kokkos::parallel_for(
+      "icedem::cell_offsets", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
+        const int c = cell(order(k));
+        if (k == 0 || cell(order(k - 1)) != c) cellStart(c) = k;
+        if (k == n - 1 || cell(order(k + 1)) != c) cellEnd(c) = k + 1;
+      });
+}
+
+/// \brief Gathers every particle array, bond row and contact-history row into the order
+/// `order` (new index k holds old particle order(k)) and remaps bond partners.
+inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs, const IntView &order) {
+  const int n = ps.n;
+  IntView inverse("icedem::inversePermutation", n);
+  Kokkos::parallel_for(
+      "icedem::sort_inverse", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { inverse(order(k)) = k; });
+
+  ParticleState np;
+  np.allocate(n);
+  BondState nb;
+  nb.allocate(n, bs.capacity);
+  ContactState nc;
+  nc.allocate(n, cs.capacity, (int)cs.wallHistory.extent(1));
+  const ParticleState op = ps;
+  const BondState ob = bs;
+  const ContactState oc = cs;
+  const int bondCap = bs.capacity, contactCap = cs.capacity, nWall = (int)cs.wallHistory.extent(1);
+  Kokkos::parallel_for(
+      "icedem::sort_permute", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
+        const int o = order(k);
+        for (int d = 0; d < 3; ++d) {
+          np.x(k, d) = op.x(o, d);
+          np.v(k, d) = op.v(o, d);
+          np.w(k, d) = op.w(o, d);
+          np.f(k, d) = op.f(o, d);
+          np.t(k, d) = op.t(o, d);
+          np.xRef(k, d) = op.xRef(o, d);
+        }
+        np.radius(k) = op.radius(o);
+        np.mass(k) = op.mass(o);
+        np.inertia(k) = op.inertia(o);
+        np.id(k) = op.id(o);
+        np.flags(k) = op.flags(o);
+        for (int s = 0; s < bondCap; ++s) {
+          const int p = ob.partner(o, s);
+          nb.partner(k, s) = p < 0 ? -1 : inverse(p);
+          nb.intact(k, s) = ob.intact(o, s);
+          nb.restLength(k, s) = ob.restLength(o, s);
+          nb.twist(k, s) = ob.twist(o, s);
+          for (int d = 0; d < 3; ++d) {
+            nb.shear(k, s, d) = ob.shear(o, s, d);
+            nb.bending(k, s, d) = ob.bending(o, s, d);
+          }
+        }
+        nc.count(k) = oc.count(o);
+        for (int s = 0; s < contactCap; ++s) {
+          const int p = oc.partner(o, s);
+          nc.partner(k, s) = p < 0 ? -1 : inverse(p);
+          nc.partnerId(k, s) = oc.partnerId(o, s);
+          for (int d = 0; d < 3; ++d) nc.history(k, s, d) = oc.history(o, s, d);
+        }
+        for (int s = 0; s < nWall; ++s)
+          for (int d = 0; d < 3; ++d) nc.wallHistory(k, s, d) = oc.wallHistory(o, s, d);
+      });
+  ps = np;
+  bs = nb;
+  cs = nc;
+}
+
+} // namespace icedem

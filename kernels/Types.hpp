@@ -1,0 +1,78 @@
+#pragma once
+/// \brief Execution/memory space aliases and a small 3-vector for device code.
+#include <Kokkos_Core.hpp>
+#include <math.h>
+#include <cstdint>
+
+namespace icedem {
+
+using ExecSpace = Kokkos::DefaultExecutionSpace;
+using MemSpace = ExecSpace::memory_space;
+using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+
+/// \brief A plain 3-vector with the arithmetic that the force laws need.
+struct Vec3 {
+  double x = 0.0, y = 0.0, z = 0.0;
+  KOKKOS_INLINE_FUNCTION Vec3() = default;
+  KOKKOS_INLINE_FUNCTION Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
+  KOKKOS_INLINE_FUNCTION Vec3 &operator+=(const Vec3 &o) {
+    x += o.x;
+    y += o.y;
+    z += o.z;
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION Vec3 &operator-=(const Vec3 &o) {
+    x -= o.x;
+    y -= o.y;
+    z -= o.z;
+    return *this;
+  }
+};
+
+KOKKOS_INLINE_FUNCTION Vec3 operator+(const Vec3 &a, const Vec3 &b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3 &a, const Vec3 &b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator-(const Vec3 &a) { return {-a.x, -a.y, -a.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator*(double s, const Vec3 &a) { return {s * a.x, s * a.y, s * a.z}; }
+KOKKOS_INLINE_FUNCTION Vec3 operator*(const Vec3 &a, double s) { return {s * a.x, s * a.y, s * a.z}; }
+KOKKOS_INLINE_FUNCTION double dot(const Vec3 &a, const Vec3 &b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3 &a, const Vec3 &b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+/// \brief Math wrappers that compile on host and device with any Kokkos version.
+KOKKOS_INLINE_FUNCTION double sqrtd(double x) { return ::sqrt(x); }
+KOKKOS_INLINE_FUNCTION double fabsd(double x) { return ::fabs(x); }
+KOKKOS_INLINE_FUNCTION double norm(const Vec3 &a) { return sqrtd(dot(a, a)); }
+
+/// \brief Read/write a row of a `View<double*[3]>`-like view as a Vec3.
+template <class V> KOKKOS_INLINE_FUNCTION Vec3 load3(const V &v, int i) { return {v(i, 0), v(i, 1), v(i, 2)}; }
+template <class V> KOKKOS_INLINE_FUNCTION void store3(const V &v, int i, const Vec3 &a) {
+  v(i, 0) = a.x;
+  v(i, 1) = a.y;
+  v(i, 2) = a.z;
+}
+template <class V> KOKKOS_INLINE_FUNCTION void add3(const V &v, int i, const Vec3 &a) {
+  v(i, 0) += a.x;
+  v(i, 1) += a.y;
+  v(i, 2) += a.z;
+}
+/// \brief Same for rank-3 views `(i, slot, 3)`.
+template <class V> KOKKOS_INLINE_FUNCTION Vec3 load3(const V &v, int i, int s) {
+  return {v(i, s, 0), v(i, s, 1), v(i, s, 2)};
+}
+template <class V> KOKKOS_INLINE_FUNCTION void store3(const V &v, int i, int s, const Vec3 &a) {
+  v(i, s, 0) = a.x;
+  v(i, s, 1) = a.y;
+  v(i, s, 2) = a.z;
+}
+
+/// \brief Removes the component of `a` along unit `n` and keeps its length (rotation of an
+/// incremental tangential quantity into the new tangent plane).
+KOKKOS_INLINE_FUNCTION Vec3 rotateIntoPlane(const Vec3 &a, const Vec3 &n) {
+  const double len = norm(a);
+  Vec3 t = a - dot(a, n) * n;
+  const double lt = norm(t);
+  if (lt > 0.0 && len > 0.0) return (len / lt) * t;
+  return Vec3{};
+}
+
+} // namespace icedem

@@ -1,0 +1,25 @@
+#pragma once
+/// \brief The `icedem` sub-commands, callable without Kokkos headers (the CLI front end is
+/// host-only code).
+#include <string>
+#include <vector>
+
+namespace icedem {
+
+/// \brief Exit statuses of the CLI.
+enum ExitStatus : int { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUnstable = 3 };
+
+struct RunOptions {
+  std::string casePath;
+  std::string outDir;              ///< empty: runs/<case name>
+  std::vector<std::string> sets;   ///< key=value overrides
+  int threads = 0;                 ///< 0: the backend's default
+  bool quiet = false;              ///< no progress line
+};
+
+/// \brief Initializes Kokkos (threads as given), runs `icedem run`, finalizes.
+int runMain(const RunOptions &options, const char *argv0);
+/// \brief Initializes Kokkos and prints its version, backend, threads and device.
+int infoMain(int threads, const char *argv0);
+
+} // namespace icedem

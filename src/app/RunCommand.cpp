@@ -1,0 +1,237 @@
+// `icedem run` and `icedem info`.
+#include "../config/CaseConfig.hpp"
+#include "../geometry/Builders.hpp"
+#include "../io/Json.hpp"
+#include "../sim/Simulation.hpp"
+#include "Commands.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace icedem {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Kokkos for the duration of a command, with the requested host thread count.
+struct KokkosSession {
+  std::vector<std::string> args;
+  std::vector<char *> argv;
+  KokkosSession(int threads, const char *argv0) {
+    args.push_back(argv0);
+    if (threads > 0) args.push_back("--kokkos-threads=" + std::to_string(threads));
+    for (auto &a : args) argv.push_back(a.data());
+    int argc = int(argv.size());
+    Kokkos::initialize(argc, argv.data());
+  }
+  ~KokkosSession() { Kokkos::finalize(); }
+};
+
+std::string backendName() { return ExecSpace::name(); }
+
+int backendThreads() { return ExecSpace::concurrency(); }
+
+std::string formatDuration(double s) {
+  char buf[64];
+  if (!std::isfinite(s)) return "?";
+  if (s < 120)
+    std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 7200)
+    std::snprintf(buf, sizeof buf, "%.1f min", s / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+/// Progress line on stderr: carriage return on a terminal, a new line every interval otherwise.
+class Progress {
+public:
+  Progress(double interval, bool quiet) : interval_(interval), quiet_(quiet), tty_(isatty(2)) {}
+  bool due(double wall) const { return !quiet_ && wall - last_ >= interval_; }
+  void print(double wall, double t, double tEnd, long long step, long long steps, double pps, long long bonds,
+             long long bonds0) {
+    last_ = wall;
+    const double left = step > 0 ? wall * double(steps - step) / double(step) : NAN;
+    std::fprintf(stderr, "%st = %.4g / %.4g s  step %lld / %lld  %.3g particle-steps/s  bonds %lld / %lld  left %s%s",
+                 tty_ ? "\r" : "", t, tEnd, step, steps, pps, bonds, bonds0, formatDuration(left).c_str(),
+                 tty_ ? "   " : "\n");
+    std::fflush(stderr);
+    printed_ = true;
+  }
+  void finish() {
+    if (printed_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+private:
+  double interval_, last_ = 0.0;
+  bool quiet_, tty_, printed_ = false;
+};
+
+} // namespace
+
+int runMain(const RunOptions &options, const char *argv0) {
+  // Everything about the input is checked before anything is written.
+  CaseConfig config;
+  try {
+    if (!fs::exists(options.casePath))
+      throw ConfigError(options.casePath + ": case file not found");
+    config = loadCase(options.casePath, options.sets);
+  } catch (const ConfigError &e) {
+    std::cerr << "icedem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  KokkosSession kokkos(options.threads, argv0);
+  int status = kExitOk;
+  {
+    Scene scene;
+    SimParams params;
+    TimeStepBound bound;
+    try {
+      scene = buildScene(config);
+      params = buildParams(config, scene, &bound);
+    } catch (const ConfigError &e) {
+      std::cerr << "icedem: error: " << e.what() << "\n";
+      return kExitBadInput;
+    }
+    const fs::path out = options.outDir.empty() ? fs::path("runs") / fs::path(config.path).stem() : fs::path(options.outDir);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec) {
+      std::cerr << "icedem: error: cannot create output folder " << out << ": " << ec.message() << "\n";
+      return kExitError;
+    }
+    const long long totalSteps = (long long)std::ceil(config.run.endTime / params.dt - 1e-9);
+    const long long recordEvery = std::max(1LL, (long long)std::llround(config.run.recordInterval / params.dt));
+
+    {
+      std::ofstream resolved(out / "case.resolved.toml");
+      resolved << resolvedCaseToml(config, {{"dt", params.dt},
+                                            {"dt_stable_bound", bound.bound},
+                                            {"dt_bound_stiffness_N_per_m", bound.stiffness},
+                                            {"dt_bound_mass_kg", bound.mass},
+                                            {"skin_m", params.skin},
+                                            {"steps", double(totalSteps)},
+                                            {"record_every_steps", double(recordEvery)},
+                                            {"particles", double(scene.particles.size())},
+                                            {"bonds", double(scene.bonds.size())},
+                                            {"bond_sigma_b_Pa", params.bond.sigmaB},
+                                            {"bond_tau_b_Pa", params.bond.tauB},
+                                            {"bond_damping_ratio", params.bond.zeta},
+                                            {"contact_zeta_pp", params.particleContact.zeta},
+                                            {"contact_zeta_wp", params.wallContact.zeta}});
+    }
+
+    Simulation sim(params, scene);
+    std::ofstream loads(out / "loads.csv");
+    loads << "time_s,step,kinetic_energy_J,max_speed_m_per_s,bonds_intact";
+    for (const auto &name : scene.wallNames) loads << "," << name << "_Fx_N," << name << "_Fy_N," << name << "_Fz_N";
+    loads << "\n";
+    loads.precision(10);
+    std::vector<double> peakWallForce(scene.walls.size(), 0.0);
+    auto record = [&](const Diagnostics &d) {
+      loads << sim.time() << "," << sim.steps() << "," << d.kineticTranslation + d.kineticRotation << ","
+            << d.maxSpeed << "," << sim.intactBonds();
+      const auto &wf = sim.wallForces();
+      for (size_t k = 0; k < scene.walls.size(); ++k) {
+        loads << "," << wf[3 * k] << "," << wf[3 * k + 1] << "," << wf[3 * k + 2];
+        peakWallForce[k] = std::max(peakWallForce[k], std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] +
+                                                                wf[3 * k + 2] * wf[3 * k + 2]));
+      }
+      loads << "\n";
+    };
+
+    std::string failure;
+    Progress progress(config.run.progressInterval, options.quiet);
+    const auto start = std::chrono::steady_clock::now();
+    auto wallSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    record(sim.diagnostics());
+    while (sim.steps() < totalSteps) {
+      sim.step();
+      if (sim.steps() % recordEvery == 0 || sim.steps() == totalSteps) {
+        const Diagnostics d = sim.diagnostics();
+        if (d.nonFinite) {
+          std::ostringstream s;
+          s << "step " << sim.steps() << " (t = " << sim.time() << " s): non-finite position or velocity (NaN/Inf); "
+            << "the time step " << params.dt << " s is likely too large for the stiffness, or the input is degenerate";
+          failure = s.str();
+        } else if (d.maxSpeed > config.run.maxSpeed) {
+          std::ostringstream s;
+          s << "step " << sim.steps() << " (t = " << sim.time() << " s): particle " << d.fastestId << " moves at "
+            << d.maxSpeed << " m/s, above run.max_speed = " << config.run.maxSpeed
+            << " m/s: runaway kinetic energy (unstable integration or overlapping input)";
+          failure = s.str();
+        }
+        record(d);
+        if (!failure.empty()) break;
+      }
+      const double wall = wallSeconds();
+      if (progress.due(wall))
+        progress.print(wall, sim.time(), config.run.endTime, sim.steps(), totalSteps,
+                       double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-9), sim.intactBonds(),
+                       sim.bondCountInitial());
+    }
+    Kokkos::fence();
+    const double wall = wallSeconds();
+    progress.finish();
+    loads.close();
+
+    JsonObject kernels;
+    for (const auto &[label, seconds] : sim.timers().seconds()) kernels.add(label, seconds);
+    JsonObject walls;
+    for (size_t k = 0; k < scene.walls.size(); ++k) walls.add(scene.wallNames[k] + "_peak_force_N", peakWallForce[k]);
+    JsonObject summary;
+    summary.add("status", failure.empty() ? "completed" : "unstable")
+        .add("message", failure)
+        .add("case", config.path)
+        .add("title", config.title)
+        .add("backend", backendName())
+        .add("threads", backendThreads())
+        .add("particles", sim.particleCount())
+        .add("bonds_initial", sim.bondCountInitial())
+        .add("bonds_intact", sim.intactBonds())
+        .add("steps", sim.steps())
+        .add("dt_s", params.dt)
+        .add("simulated_time_s", sim.time())
+        .add("wall_time_s", wall)
+        .add("particle_steps_per_s", double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12))
+        .add("contact_rebuilds", sim.contactRebuilds())
+        .add("sorts", sim.sorts())
+        .add("walls", walls)
+        .add("kernel_seconds", kernels);
+    std::ofstream(out / "summary.json") << summary.str() << "\n";
+    if (!failure.empty()) {
+      std::cerr << "icedem: run stopped: " << failure << "\n"
+                << "icedem: what was written so far is in " << out << "\n";
+      status = kExitUnstable;
+    } else if (!options.quiet) {
+      std::fprintf(stderr, "icedem: %lld steps of %d particles in %.2f s (%.3g particle-steps/s, %s, %d threads); %s\n",
+                   sim.steps(), sim.particleCount(), wall,
+                   double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12), backendName().c_str(),
+                   backendThreads(), (out / "summary.json").c_str());
+    }
+  }
+  return status;
+}
+
+int infoMain(int threads, const char *argv0) {
+  KokkosSession kokkos(threads, argv0);
+  std::cout << "icedem " << "0.1.0" << "\n"
+            << "Kokkos version: " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
+            << KOKKOS_VERSION % 100 << "\n"
+            << "default execution space: " << backendName() << "\n"
+            << "concurrency: " << backendThreads() << "\n";
+  std::ostringstream cfg;
+  Kokkos::print_configuration(cfg, true);
+  std::cout << cfg.str();
+  return kExitOk;
+}
+
+} // namespace icedem

@@ -1,0 +1,33 @@
+// icedem command-line front end. Host-only (no Kokkos header): parses the command line with
+// CLI11 and hands plain options to the sub-commands.
+#include "Commands.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+int main(int argc, char **argv) {
+  CLI::App app{"icedem: bonded-particle DEM for dynamic sea-ice loads on offshore structures"};
+  app.require_subcommand(1);
+  icedem::RunOptions run;
+  auto *runCmd = app.add_subcommand("run", "run a case");
+  runCmd->add_option("case", run.casePath, "case file (TOML)")->required();
+  runCmd->add_option("-o,--output", run.outDir, "output folder (default: runs/<case name>)");
+  runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")->take_all();
+  runCmd->add_option("--threads", run.threads, "host threads (OpenMP backend)");
+  runCmd->add_flag("-q,--quiet", run.quiet, "no progress line");
+
+  int infoThreads = 0;
+  auto *infoCmd = app.add_subcommand("info", "Kokkos version, backend, threads and device");
+  infoCmd->add_option("--threads", infoThreads, "host threads (OpenMP backend)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError &e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : icedem::kExitBadInput;
+  }
+  if (*runCmd) return icedem::runMain(run, argv[0]);
+  if (*infoCmd) return icedem::infoMain(infoThreads, argv[0]);
+  return icedem::kExitBadInput;
+}

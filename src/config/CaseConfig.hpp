@@ -1,0 +1,93 @@
+#pragma once
+/// \brief Plain description of a case, filled from a TOML case file (no Kokkos, no toml++), so
+/// that host-only parsing code hands it to the engine.
+#include <array>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace icedem {
+
+using Array3 = std::array<double, 3>;
+
+/// \brief Bad input: the message names the key, the value, what is allowed and the position.
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunConfig {
+  double endTime = 0.1;          ///< simulated time [s]
+  double dt = 0.0;               ///< time step [s]; 0: dt_safety x stable bound
+  double dtSafety = 0.5;         ///< fraction of the stable bound used when dt = 0
+  int sortInterval = 100;        ///< steps between sort-by-cell (0: never)
+  double skinRatio = 0.2;        ///< Verlet skin as a fraction of the largest diameter
+  double recordInterval = 1e-3;  ///< simulated time between load records [s]
+  double progressInterval = 2.0; ///< wall time between progress lines [s]
+  double maxSpeed = 100.0;       ///< a particle faster than this stops the run [m/s]
+  Array3 gravity{0.0, 0.0, -9.81};
+};
+
+struct IceConfig {
+  double density = 920.0;     ///< [kg/m^3]
+  double diameter = 0.032;    ///< particle diameter [m]
+  double youngsModulus = 0.0; ///< [Pa]; > 0: stiffness from the modulus
+  double kn = 0.0;            ///< particle normal stiffness [N/m]; > 0: stiffness given directly
+  double ksRatio = 0.5;       ///< K_s / K_n (paper: 0.5)
+};
+
+struct ContactConfig {
+  double muPP = 0.1, ePP = 0.9; ///< particle-particle friction and restitution
+  double muWP = 0.1, eWP = 0.3; ///< wall-particle friction and restitution
+};
+
+struct BondConfig {
+  double radiusRatio = 1.0;   ///< lambda: bond radius = lambda min(ri, rj)
+  double sigmaBMax = 0.5e6;   ///< maximum bond strength [Pa]
+  double tauRatio = 1.0;      ///< tau_b / sigma_b
+  double salinity = -1.0;     ///< [ppt]; < 0: no brine reduction
+  double temperature = -1e9;  ///< [deg C]; needed with salinity
+  double dampingRatio = -1.0; ///< bond viscous damping ratio; < 0: that of e_pp
+};
+
+struct PlateConfig {
+  bool present = false;
+  double length = 1.0, width = 1.0; ///< along x and y [m]
+  int layers = 1;                   ///< particle layers through the thickness
+  std::string packing = "hex";      ///< "hex" (in-plane triangular) or "cubic"
+  Array3 origin{0.0, 0.0, 0.0};     ///< lower corner of the plate's particle centres
+  std::vector<std::string> fixedEdges; ///< of "x-", "x+", "y-", "y+"
+};
+
+struct SphereConfig {
+  double radius = 0.05, density = 7850.0;
+  Array3 position{0.0, 0.0, 0.0}, velocity{0.0, 0.0, 0.0};
+};
+
+struct WallConfig {
+  std::string name = "wall";
+  std::string type = "plane"; ///< "plane" or "cylinder"
+  Array3 point{0.0, 0.0, 0.0}, axis{0.0, 0.0, 1.0}, velocity{0.0, 0.0, 0.0};
+  double radius = 0.0, halfLength = 0.0;
+};
+
+struct CaseConfig {
+  std::string path; ///< the case file
+  std::string title = "icedem case";
+  RunConfig run;
+  IceConfig ice;
+  ContactConfig contact;
+  BondConfig bond;
+  PlateConfig plate;
+  std::vector<SphereConfig> spheres;
+  std::vector<WallConfig> walls;
+};
+
+/// \brief Reads and validates a case file, applying `--set key=value` overrides first.
+/// Throws ConfigError on any bad input.
+CaseConfig loadCase(const std::string &path, const std::vector<std::string> &overrides);
+
+/// \brief The fully resolved case as TOML: every parameter with its value, then a [derived]
+/// table of (key, value-as-TOML) pairs.
+std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pair<std::string, double>> &derived);
+
+} // namespace icedem

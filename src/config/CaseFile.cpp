@@ -1,0 +1,446 @@
+// Case-file reading and validation with toml++. Host-only: this file includes no Kokkos header
+// (nvcc's front end rejects toml++), and in a CUDA build it is compiled by the host compiler.
+#include "CaseConfig.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace icedem {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Allowed interval of a number.
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool loInclusive = true, hiInclusive = true;
+  bool contains(double v) const {
+    return std::isfinite(v) && (loInclusive ? v >= lo : v > lo) && (hiInclusive ? v <= hi : v < hi);
+  }
+  std::string text() const {
+    std::ostringstream s;
+    s.precision(10);
+    if (lo == -kInf && hi == kInf) return "any finite number";
+    if (hi == kInf) {
+      s << (loInclusive ? ">= " : "> ") << lo;
+    } else if (lo == -kInf) {
+      s << (hiInclusive ? "<= " : "< ") << hi;
+    } else {
+      s << (loInclusive ? "[" : "(") << lo << ", " << hi << (hiInclusive ? "]" : ")");
+    }
+    return s.str();
+  }
+};
+
+Range atLeast(double v) { return {v, kInf, true, true}; }
+Range above(double v) { return {v, kInf, false, true}; }
+Range between(double a, double b) { return {a, b, true, true}; }
+
+enum class Kind { Double, Int, String, Vec3, StringList };
+
+/// One key of a table: its type, where its value goes and what it may be.
+struct Entry {
+  std::string key;
+  Kind kind;
+  void *target;
+  Range range;
+  std::vector<std::string> choices; // for strings and string lists
+  std::string help;
+};
+
+struct Table {
+  std::string name;
+  std::vector<Entry> entries;
+  void num(const std::string &k, double &v, Range r, const std::string &help) {
+    entries.push_back({k, Kind::Double, &v, r, {}, help});
+  }
+  void integer(const std::string &k, int &v, Range r, const std::string &help) {
+    entries.push_back({k, Kind::Int, &v, r, {}, help});
+  }
+  void str(const std::string &k, std::string &v, std::vector<std::string> choices, const std::string &help) {
+    entries.push_back({k, Kind::String, &v, {}, std::move(choices), help});
+  }
+  void vec3(const std::string &k, Array3 &v, const std::string &help) {
+    entries.push_back({k, Kind::Vec3, &v, {}, {}, help});
+  }
+  void strList(const std::string &k, std::vector<std::string> &v, std::vector<std::string> choices,
+               const std::string &help) {
+    entries.push_back({k, Kind::StringList, &v, {}, std::move(choices), help});
+  }
+};
+
+void describeRun(RunConfig &r, Table &t) {
+  t.name = "run";
+  t.num("end_time", r.endTime, above(0), "simulated time [s]");
+  t.num("dt", r.dt, atLeast(0), "time step [s]; 0 = dt_safety x the stable bound");
+  t.num("dt_safety", r.dtSafety, {0, 1, false, true}, "fraction of the stable time-step bound used when dt = 0");
+  t.integer("sort_interval", r.sortInterval, atLeast(0), "steps between sort-by-cell; 0 = never");
+  t.num("skin_ratio", r.skinRatio, {0, 2, false, true}, "Verlet skin / largest particle diameter");
+  t.num("record_interval", r.recordInterval, above(0), "simulated time between load records [s]");
+  t.num("progress_interval", r.progressInterval, above(0), "wall time between progress lines [s]");
+  t.num("max_speed", r.maxSpeed, above(0), "a particle faster than this stops the run [m/s]");
+  t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
+}
+
+void describeIce(IceConfig &c, Table &t) {
+  t.name = "ice";
+  t.num("density", c.density, above(0), "ice density [kg/m^3]");
+  t.num("diameter", c.diameter, above(0), "particle diameter [m]");
+  t.num("youngs_modulus", c.youngsModulus, atLeast(0), "Young's modulus [Pa] (give this or kn)");
+  t.num("kn", c.kn, atLeast(0), "particle normal stiffness K_n [N/m] (give this or youngs_modulus)");
+  t.num("ks_ratio", c.ksRatio, {0, 1, false, true}, "K_s / K_n");
+}
+
+void describeContact(ContactConfig &c, Table &t) {
+  t.name = "contact";
+  t.num("mu_pp", c.muPP, atLeast(0), "particle-particle friction");
+  t.num("e_pp", c.ePP, {0, 1, false, true}, "particle-particle restitution");
+  t.num("mu_wp", c.muWP, atLeast(0), "wall-particle friction");
+  t.num("e_wp", c.eWP, {0, 1, false, true}, "wall-particle restitution");
+}
+
+void describeBond(BondConfig &c, Table &t) {
+  t.name = "bond";
+  t.num("radius_ratio", c.radiusRatio, {0, 1, false, true}, "bond radius / smaller particle radius");
+  t.num("sigma_b_max", c.sigmaBMax, above(0), "maximum bond strength [Pa]");
+  t.num("tau_ratio", c.tauRatio, above(0), "shear strength / normal strength");
+  t.num("salinity", c.salinity, {-1, 100, true, true}, "ice salinity [ppt]; -1 = no brine reduction");
+  t.num("temperature", c.temperature, {-273.15, 0, false, false}, "ice temperature [deg C], below 0");
+  t.num("damping_ratio", c.dampingRatio, {-1, 1, true, true}, "bond damping ratio; -1 = that of e_pp");
+}
+
+void describePlate(PlateConfig &c, Table &t) {
+  t.name = "plate";
+  t.num("length", c.length, above(0), "extent along x [m]");
+  t.num("width", c.width, above(0), "extent along y [m]");
+  t.integer("layers", c.layers, between(1, 1000), "particle layers through the thickness");
+  t.str("packing", c.packing, {"hex", "cubic"}, "in-plane packing");
+  t.vec3("origin", c.origin, "lower corner of the particle centres [m]");
+  t.strList("fixed_edges", c.fixedEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles are fixed");
+}
+
+void describeSphere(SphereConfig &c, Table &t) {
+  t.name = "sphere";
+  t.num("radius", c.radius, above(0), "radius [m]");
+  t.num("density", c.density, above(0), "density [kg/m^3]");
+  t.vec3("position", c.position, "centre [m]");
+  t.vec3("velocity", c.velocity, "initial velocity [m/s]");
+}
+
+void describeWall(WallConfig &c, Table &t) {
+  t.name = "wall";
+  t.str("name", c.name, {}, "name used in the load output");
+  t.str("type", c.type, {"plane", "cylinder"}, "wall shape");
+  t.vec3("point", c.point, "plane: a point on it; cylinder: a point on its axis [m]");
+  t.vec3("axis", c.axis, "plane: outward normal; cylinder: axis direction");
+  t.vec3("velocity", c.velocity, "constant velocity [m/s]");
+  t.num("radius", c.radius, atLeast(0), "cylinder radius [m]");
+  t.num("half_length", c.halfLength, atLeast(0), "cylinder half length [m]; 0 = unbounded");
+}
+
+std::string where(const toml::node &node, const std::string &fallback) {
+  const auto &src = node.source();
+  std::ostringstream s;
+  if (src.path && *src.path == "--set") return "--set";
+  s << (src.path ? *src.path : fallback) << ":" << src.begin.line << ":" << src.begin.column;
+  return s.str();
+}
+
+std::string show(const toml::node &node) {
+  std::ostringstream s;
+  node.visit([&](auto &&v) {
+    if constexpr (toml::is_string<decltype(v)>)
+      s << '"' << v.get() << '"';
+    else
+      s << v;
+  });
+  return s.str();
+}
+
+[[noreturn]] void fail(const toml::node &node, const std::string &file, const std::string &key,
+                       const std::string &what) {
+  throw ConfigError(where(node, file) + ": " + key + " = " + show(node) + ": " + what);
+}
+
+double asNumber(const toml::node &node, const std::string &file, const std::string &key) {
+  if (auto v = node.as_floating_point()) return v->get();
+  if (auto v = node.as_integer()) return double(v->get());
+  fail(node, file, key, "expected a number");
+}
+
+void assign(const Entry &e, const toml::node &node, const std::string &file, const std::string &key) {
+  switch (e.kind) {
+  case Kind::Double: {
+    const double v = asNumber(node, file, key);
+    if (!e.range.contains(v)) fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
+    *static_cast<double *>(e.target) = v;
+    break;
+  }
+  case Kind::Int: {
+    auto iv = node.as_integer();
+    if (!iv) fail(node, file, key, "expected an integer");
+    const double v = double(iv->get());
+    if (!e.range.contains(v)) fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
+    *static_cast<int *>(e.target) = int(iv->get());
+    break;
+  }
+  case Kind::String: {
+    auto sv = node.as_string();
+    if (!sv) fail(node, file, key, "expected a string");
+    const std::string v = sv->get();
+    if (!e.choices.empty()) {
+      bool ok = false;
+      std::string list;
+      for (const auto &c : e.choices) {
+        ok = ok || c == v;
+        list += (list.empty() ? "\"" : ", \"") + c + "\"";
+      }
+      if (!ok) fail(node, file, key, "not allowed; allowed: " + list);
+    }
+    *static_cast<std::string *>(e.target) = v;
+    break;
+  }
+  case Kind::Vec3: {
+    auto arr = node.as_array();
+    if (!arr || arr->size() != 3) fail(node, file, key, "expected an array of 3 numbers");
+    Array3 v;
+    for (int k = 0; k < 3; ++k) {
+      v[k] = asNumber(*arr->get(k), file, key);
+      if (!std::isfinite(v[k])) fail(node, file, key, "expected finite numbers");
+    }
+    *static_cast<Array3 *>(e.target) = v;
+    break;
+  }
+  case Kind::StringList: {
+    auto arr = node.as_array();
+    if (!arr) fail(node, file, key, "expected an array of strings");
+    std::vector<std::string> out;
+    for (const auto &item : *arr) {
+      auto sv = item.as_string();
+      if (!sv) fail(node, file, key, "expected an array of strings");
+      bool ok = e.choices.empty();
+      std::string list;
+      for (const auto &c : e.choices) {
+        ok = ok || c == sv->get();
+        list += (list.empty() ? "\"" : ", \"") + c + "\"";
+      }
+      if (!ok) fail(item, file, key, "element \"" + sv->get() + "\" not allowed; allowed: " + list);
+      out.push_back(sv->get());
+    }
+    *static_cast<std::vector<std::string> *>(e.target) = out;
+    break;
+  }
+  }
+}
+
+void parseTable(const Table &schema, const toml::table &tbl, const std::string &file, const std::string &prefix) {
+  for (const auto &[k, node] : tbl) {
+    const std::string key = prefix + std::string(k.str());
+    const Entry *found = nullptr;
+    for (const auto &e : schema.entries)
+      if (e.key == k.str()) found = &e;
+    if (!found) {
+      std::string list;
+      for (const auto &e : schema.entries) list += (list.empty() ? "" : ", ") + e.key;
+      fail(node, file, key, "unknown key; allowed in [" + schema.name + "]: " + list);
+    }
+    assign(*found, node, file, key);
+  }
+}
+
+/// Runs `fn(table-name, describe)` for every single table of a case.
+using Describer = std::function<void(Table &)>;
+
+std::vector<std::pair<std::string, Describer>> singleTables(CaseConfig &c) {
+  return {{"run", [&](Table &t) { describeRun(c.run, t); }},
+          {"ice", [&](Table &t) { describeIce(c.ice, t); }},
+          {"contact", [&](Table &t) { describeContact(c.contact, t); }},
+          {"bond", [&](Table &t) { describeBond(c.bond, t); }},
+          {"plate", [&](Table &t) { describePlate(c.plate, t); }}};
+}
+
+/// Sets `key=value` (dotted key, numeric parts index arrays) in the document.
+void applyOverride(toml::table &doc, const std::string &text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ConfigError("--set " + text + ": expected key=value (for example --set run.end_time=0.5)");
+  std::string key = text.substr(0, eq), value = text.substr(eq + 1);
+  while (!key.empty() && key.back() == ' ') key.pop_back();
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, std::string_view("--set"));
+  } catch (const toml::parse_error &) {
+    try { // a bare word is taken as a string
+      parsed = toml::parse("v = \"" + value + "\"", std::string_view("--set"));
+    } catch (const toml::parse_error &err) {
+      throw ConfigError("--set " + text + ": value is not valid TOML: " + std::string(err.description()));
+    }
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  toml::node *cur = &doc;
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    if (auto t = cur->as_table()) {
+      if (!t->contains(parts[k])) t->insert(parts[k], toml::table{});
+      cur = t->get(parts[k]);
+    } else if (auto a = cur->as_array()) {
+      char *end = nullptr;
+      const long idx = std::strtol(parts[k].c_str(), &end, 10);
+      if (*end || idx < 0 || size_t(idx) >= a->size())
+        throw ConfigError("--set " + text + ": '" + parts[k] + "' is not an index of " + key);
+      cur = a->get(size_t(idx));
+    } else {
+      throw ConfigError("--set " + text + ": '" + parts[k] + "' is not a table in " + key);
+    }
+  }
+  auto t = cur->as_table();
+  if (!t) throw ConfigError("--set " + text + ": cannot set " + key);
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+void checkCrossFields(const CaseConfig &c) {
+  const std::string f = c.path;
+  if ((c.ice.youngsModulus > 0) == (c.ice.kn > 0))
+    throw ConfigError(f + ": [ice] needs exactly one of youngs_modulus (> 0) and kn (> 0); given youngs_modulus = " +
+                      std::to_string(c.ice.youngsModulus) + ", kn = " + std::to_string(c.ice.kn));
+  const bool hasS = c.bond.salinity >= 0, hasT = c.bond.temperature > -1e8;
+  if (hasS != hasT)
+    throw ConfigError(f + ": [bond] salinity and temperature go together; give both or neither");
+  if (!c.plate.present && c.spheres.empty())
+    throw ConfigError(f + ": the case has no particles: give a [plate] or at least one [[sphere]]");
+  for (const auto &w : c.walls) {
+    const double a2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
+    if (!(a2 > 0)) throw ConfigError(f + ": wall '" + w.name + "': axis must be a non-zero vector");
+    if (w.type == "cylinder" && !(w.radius > 0))
+      throw ConfigError(f + ": wall '" + w.name + "': a cylinder needs radius > 0");
+  }
+}
+
+} // namespace
+
+CaseConfig loadCase(const std::string &path, const std::vector<std::string> &overrides) {
+  toml::table doc;
+  try {
+    doc = toml::parse_file(path);
+  } catch (const toml::parse_error &err) {
+    const auto &src = err.source();
+    std::ostringstream s;
+    s << path << ":" << src.begin.line << ":" << src.begin.column << ": TOML syntax error: " << err.description();
+    throw ConfigError(s.str());
+  } catch (const std::exception &err) {
+    throw ConfigError(path + ": cannot read the case file (" + err.what() + ")");
+  }
+  for (const auto &o : overrides) applyOverride(doc, o);
+
+  CaseConfig c;
+  c.path = path;
+  auto singles = singleTables(c);
+  for (const auto &[k, node] : doc) {
+    const std::string name(k.str());
+    if (name == "title") {
+      auto sv = node.as_string();
+      if (!sv) fail(node, path, name, "expected a string");
+      c.title = sv->get();
+      continue;
+    }
+    bool done = false;
+    for (auto &[tname, describe] : singles) {
+      if (tname != name) continue;
+      auto tbl = node.as_table();
+      if (!tbl) fail(node, path, name, "expected a table [" + name + "]");
+      Table schema;
+      describe(schema);
+      parseTable(schema, *tbl, path, name + ".");
+      if (name == "plate") c.plate.present = true;
+      done = true;
+    }
+    if (done) continue;
+    if (name == "sphere" || name == "wall") {
+      auto arr = node.as_array();
+      if (!arr || !arr->is_array_of_tables()) fail(node, path, name, "expected [[" + name + "]] tables");
+      for (size_t idx = 0; idx < arr->size(); ++idx) {
+        Table schema;
+        const std::string prefix = name + "." + std::to_string(idx) + ".";
+        if (name == "sphere") {
+          c.spheres.emplace_back();
+          describeSphere(c.spheres.back(), schema);
+        } else {
+          c.walls.emplace_back();
+          c.walls.back().name = "wall" + std::to_string(idx);
+          describeWall(c.walls.back(), schema);
+        }
+        parseTable(schema, *arr->get(idx)->as_table(), path, prefix);
+      }
+      continue;
+    }
+    fail(node, path, name, "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, [[sphere]], [[wall]]");
+  }
+  checkCrossFields(c);
+  return c;
+}
+
+namespace {
+toml::table tableOf(const Table &schema) {
+  toml::table t;
+  for (const auto &e : schema.entries) {
+    switch (e.kind) {
+    case Kind::Double: t.insert(e.key, *static_cast<const double *>(e.target)); break;
+    case Kind::Int: t.insert(e.key, int64_t(*static_cast<const int *>(e.target))); break;
+    case Kind::String: t.insert(e.key, *static_cast<const std::string *>(e.target)); break;
+    case Kind::Vec3: {
+      const auto &v = *static_cast<const Array3 *>(e.target);
+      t.insert(e.key, toml::array{v[0], v[1], v[2]});
+      break;
+    }
+    case Kind::StringList: {
+      toml::array a;
+      for (const auto &s : *static_cast<const std::vector<std::string> *>(e.target)) a.push_back(s);
+      t.insert(e.key, a);
+      break;
+    }
+    }
+  }
+  return t;
+}
+} // namespace
+
+std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pair<std::string, double>> &derived) {
+  CaseConfig c = config;
+  toml::table doc;
+  doc.insert("title", c.title);
+  for (auto &[name, describe] : singleTables(c)) {
+    if (name == "plate" && !c.plate.present) continue;
+    Table schema;
+    describe(schema);
+    doc.insert(name, tableOf(schema));
+  }
+  for (auto [name, count] : {std::pair<std::string, size_t>{"sphere", c.spheres.size()}, {"wall", c.walls.size()}}) {
+    if (count == 0) continue;
+    toml::array arr;
+    for (size_t k = 0; k < count; ++k) {
+      Table schema;
+      if (name == "sphere")
+        describeSphere(c.spheres[k], schema);
+      else
+        describeWall(c.walls[k], schema);
+      arr.push_back(tableOf(schema));
+    }
+    doc.insert(name, arr);
+  }
+  toml::table d;
+  for (const auto &[k, v] : derived) d.insert(k, v);
+  doc.insert("derived", d);
+  std::ostringstream s;
+  s << "# icedem: fully resolved case (every parameter, defaults included, and derived values)\n"
+    << "# source: " << config.path << "\n\n"
+    << doc << "\n";
+  return s.str();
+}
+
+} // namespace icedem

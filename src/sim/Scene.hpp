@@ -1,0 +1,49 @@
+#pragma once
+/// \brief Host-side description of what is simulated (built once, then handed to Simulation).
+#include "../../kernels/State.hpp"
+#include "../../kernels/models/ContactLaw.hpp"
+#include "../../kernels/models/ParallelBond.hpp"
+#include <string>
+#include <vector>
+
+namespace icedem {
+
+struct SceneParticle {
+  Vec3 x, v, w;
+  double radius = 0.0, density = 0.0;
+  int flag = kFree;
+};
+
+/// \brief A bond between particles i and j (scene indices); rest length = initial distance.
+struct SceneBond {
+  int i, j;
+};
+
+struct Scene {
+  std::vector<SceneParticle> particles;
+  std::vector<SceneBond> bonds;
+  std::vector<Wall> walls;
+  std::vector<std::string> wallNames;
+};
+
+/// \brief Laws and numerical settings of a run.
+struct SimParams {
+  ContactLaw particleContact, wallContact;
+  BondLaw bond;
+  Vec3 gravity{0.0, 0.0, -9.81};
+  Vec3 driveVelocity{};
+  double dt = 0.0;        ///< time step [s]
+  double skin = 0.0;      ///< Verlet skin [m]
+  int sortInterval = 100; ///< steps between sort-by-cell; 0 = never
+  int contactCapacity = 24;
+};
+
+/// \brief Stable time-step bound of the stiffest spring on the lightest particle:
+/// omega_max^2 <= 2 z k_eff / m_min (Gershgorin, z = 12 springs per particle, k_eff the larger of
+/// K_n and 2.5 K_s, the latter for the rolling mode of a sphere pair), dt_bound = 2 / omega_max.
+struct TimeStepBound {
+  double bound = 0.0, stiffness = 0.0, mass = 0.0;
+};
+TimeStepBound stableTimeStep(const SimParams &params, const Scene &scene);
+
+} // namespace icedem

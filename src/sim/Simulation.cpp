@@ -1,0 +1,267 @@
+#include "Simulation.hpp"
+
+#include "../../kernels/BondForces.hpp"
+#include "../../kernels/ContactForces.hpp"
+#include "../../kernels/Integrate.hpp"
+#include "../../kernels/NeighborList.hpp"
+#include "../../kernels/WallForces.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace icedem {
+
+TimeStepBound stableTimeStep(const SimParams &params, const Scene &scene) {
+  TimeStepBound out;
+  if (scene.particles.empty()) return out;
+  double rMin = 1e300, rMax = 0.0, mMin = 1e300;
+  for (const auto &p : scene.particles) {
+    rMin = std::min(rMin, p.radius);
+    rMax = std::max(rMax, p.radius);
+    mMin = std::min(mMin, p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius);
+  }
+  auto effective = [](double kn, double ks) { return std::max(kn, 2.5 * ks); };
+  double k = 0.0;
+  const double radii[2] = {rMin, rMax};
+  for (double a : radii)
+    for (double b : radii) {
+      const double kc = params.particleContact.normalStiffness(a, b);
+      k = std::max(k, effective(kc, params.particleContact.ksRatio * kc));
+    }
+  for (double a : radii) {
+    const double kw = params.wallContact.normalStiffness(a, 0.0);
+    k = std::max(k, effective(kw, params.wallContact.ksRatio * kw));
+  }
+  for (const auto &b : scene.bonds) {
+    const BondSection s = bondSection(params.bond, scene.particles[b.i].radius, scene.particles[b.j].radius);
+    k = std::max(k, effective(s.knBar * s.A, s.ksBar * s.A));
+  }
+  const double z = 12.0;
+  out.stiffness = k;
+  out.mass = mMin;
+  out.bound = 2.0 / std::sqrt(2.0 * z * k / mMin);
+  return out;
+}
+
+Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(params) {
+  const int n = int(scene.particles.size());
+  if (n == 0) throw std::invalid_argument("Simulation: the scene has no particles");
+  particles_.allocate(n);
+  auto x = Kokkos::create_mirror_view(particles_.x);
+  auto v = Kokkos::create_mirror_view(particles_.v);
+  auto w = Kokkos::create_mirror_view(particles_.w);
+  auto radius = Kokkos::create_mirror_view(particles_.radius);
+  auto mass = Kokkos::create_mirror_view(particles_.mass);
+  auto inertia = Kokkos::create_mirror_view(particles_.inertia);
+  auto id = Kokkos::create_mirror_view(particles_.id);
+  auto flags = Kokkos::create_mirror_view(particles_.flags);
+  for (int i = 0; i < n; ++i) {
+    const auto &p = scene.particles[i];
+    store3(x, i, p.x);
+    store3(v, i, p.v);
+    store3(w, i, p.w);
+    radius(i) = p.radius;
+    mass(i) = p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
+    inertia(i) = 0.4 * mass(i) * p.radius * p.radius;
+    id(i) = i;
+    flags(i) = p.flag;
+    rMax_ = std::max(rMax_, p.radius);
+  }
+  Kokkos::deep_copy(particles_.x, x);
+  Kokkos::deep_copy(particles_.v, v);
+  Kokkos::deep_copy(particles_.w, w);
+  Kokkos::deep_copy(particles_.radius, radius);
+  Kokkos::deep_copy(particles_.mass, mass);
+  Kokkos::deep_copy(particles_.inertia, inertia);
+  Kokkos::deep_copy(particles_.id, id);
+  Kokkos::deep_copy(particles_.flags, flags);
+
+  // Bond rows: each bond in both particles' rows.
+  std::vector<int> rowCount(n, 0);
+  for (const auto &b : scene.bonds) {
+    if (b.i < 0 || b.j < 0 || b.i >= n || b.j >= n || b.i == b.j)
+      throw std::invalid_argument("Simulation: bond with invalid particle indices");
+    ++rowCount[b.i];
+    ++rowCount[b.j];
+  }
+  const int cap = std::max(1, *std::max_element(rowCount.begin(), rowCount.end()));
+  bonds_.allocate(n, cap);
+  auto partner = Kokkos::create_mirror_view(bonds_.partner);
+  auto intact = Kokkos::create_mirror_view(bonds_.intact);
+  auto rest = Kokkos::create_mirror_view(bonds_.restLength);
+  Kokkos::deep_copy(partner, -1);
+  std::fill(rowCount.begin(), rowCount.end(), 0);
+  for (const auto &b : scene.bonds) {
+    const double L = norm(scene.particles[b.j].x - scene.particles[b.i].x);
+    for (auto [a, c] : {std::pair<int, int>{b.i, b.j}, {b.j, b.i}}) {
+      const int s = rowCount[a]++;
+      partner(a, s) = c;
+      intact(a, s) = 1;
+      rest(a, s) = L;
+    }
+  }
+  Kokkos::deep_copy(bonds_.partner, partner);
+  Kokkos::deep_copy(bonds_.intact, intact);
+  Kokkos::deep_copy(bonds_.restLength, rest);
+  bondsInitial_ = (long long)scene.bonds.size();
+
+  nWalls_ = int(scene.walls.size());
+  walls_ = WallView("icedem::walls", std::max(1, nWalls_));
+  auto wh = Kokkos::create_mirror_view(walls_);
+  for (int k = 0; k < nWalls_; ++k) {
+    Wall wall = scene.walls[k];
+    wall.axis = (1.0 / norm(wall.axis)) * wall.axis;
+    wh(k) = wall;
+  }
+  Kokkos::deep_copy(walls_, wh);
+  wallForce_.assign(3 * nWalls_, 0.0);
+
+  contacts_.allocate(n, params_.contactCapacity, nWalls_);
+  spare_.allocate(n, params_.contactCapacity, nWalls_);
+  rebuildContacts(params_.sortInterval > 0);
+  computeForces(0.0);
+}
+
+void Simulation::rebuildContacts(bool sort) {
+  const int n = particles_.n;
+  // Bounding box of the particles.
+  double lo[3], hi[3];
+  auto x = particles_.x;
+  for (int d = 0; d < 3; ++d) {
+    Kokkos::parallel_reduce(
+        "icedem::bounds", RangePolicy(0, n), KOKKOS_LAMBDA(const int i, double &m) { m = x(i, d) < m ? x(i, d) : m; },
+        Kokkos::Min<double>(lo[d]));
+    Kokkos::parallel_reduce(
+        "icedem::bounds", RangePolicy(0, n), KOKKOS_LAMBDA(const int i, double &m) { m = x(i, d) > m ? x(i, d) : m; },
+        Kokkos::Max<double>(hi[d]));
+  }
+  CellGrid grid;
+  double size = 2.0 * rMax_ + params_.skin;
+  long long cells = 0;
+  const long long cellLimit = std::max<long long>(8LL * n, 4096);
+  for (;;) {
+    long long dims[3];
+    for (int d = 0; d < 3; ++d) dims[d] = (long long)std::floor((hi[d] - lo[d]) / size) + 1;
+    cells = dims[0] * dims[1] * dims[2];
+    if (cells <= cellLimit) {
+      grid.nx = int(dims[0]);
+      grid.ny = int(dims[1]);
+      grid.nz = int(dims[2]);
+      break;
+    }
+    size *= 1.5; // a sparse, spread-out system: coarser cells
+  }
+  grid.ox = lo[0];
+  grid.oy = lo[1];
+  grid.oz = lo[2];
+  grid.invSize = 1.0 / size;
+
+  timers_.time("icedem::sort_by_cell", [&] {
+    buildCellList(particles_, grid, cells_);
+    if (sort) {
+      permuteParticles(particles_, bonds_, contacts_, cells_.order);
+      buildCellList(particles_, grid, cells_);
+      ++sorts_;
+      lastSortStep_ = steps_;
+    }
+  });
+  timers_.time("icedem::contact_candidates", [&] {
+    std::swap(contacts_, spare_);
+    std::swap(contacts_.wallHistory, spare_.wallHistory);
+    int maxCount = buildContactCandidates(particles_, cells_, params_.skin, contacts_, spare_);
+    if (maxCount > contacts_.capacity) {
+      const int cap = maxCount + maxCount / 4 + 1;
+      ContactState grown;
+      grown.allocate(n, cap, nWalls_);
+      grown.wallHistory = contacts_.wallHistory;
+      contacts_ = grown;
+      buildContactCandidates(particles_, cells_, params_.skin, contacts_, spare_);
+      spare_.allocate(n, cap, nWalls_);
+    }
+    setReferencePositions(particles_);
+  });
+  ++rebuilds_;
+}
+
+void Simulation::computeForces(double atTime) {
+  const double dt = params_.dt;
+  timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt); });
+  timers_.time("icedem::contacts",
+               [&] { computeContactForces(particles_, bonds_, contacts_, params_.particleContact, dt); });
+  if (nWalls_ > 0)
+    timers_.time("icedem::walls", [&] {
+      computeWallForces(particles_, contacts_, walls_, nWalls_, params_.wallContact, dt, atTime, wallForce_.data());
+    });
+}
+
+void Simulation::step() {
+  const double dt = params_.dt;
+  double maxDisp2 = 0.0;
+  timers_.time("icedem::integrate_drift",
+               [&] { maxDisp2 = integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
+  const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
+  const double half = 0.5 * params_.skin;
+  if (maxDisp2 > half * half) rebuildContacts(sortDue);
+  computeForces(time_ + dt);
+  timers_.time("icedem::integrate_kick", [&] { integrateKick(particles_, dt, params_.gravity); });
+  time_ += dt;
+  ++steps_;
+}
+
+HostParticles Simulation::hostParticles() const {
+  const int n = particles_.n;
+  auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.x);
+  auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.v);
+  auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.w);
+  auto radius = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.radius);
+  auto mass = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.mass);
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.id);
+  auto flags = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.flags);
+  auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bonds_.partner);
+  auto intact = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bonds_.intact);
+  HostParticles h;
+  h.x.resize(n);
+  h.v.resize(n);
+  h.w.resize(n);
+  h.radius.resize(n);
+  h.mass.resize(n);
+  h.flags.resize(n);
+  h.intactBonds.assign(n, 0);
+  for (int i = 0; i < n; ++i) {
+    const int k = id(i);
+    h.x[k] = load3(x, i);
+    h.v[k] = load3(v, i);
+    h.w[k] = load3(w, i);
+    h.radius[k] = radius(i);
+    h.mass[k] = mass(i);
+    h.flags[k] = flags(i);
+    for (int s = 0; s < bonds_.capacity && partner(i, s) >= 0; ++s) h.intactBonds[k] += intact(i, s);
+  }
+  return h;
+}
+
+std::vector<std::vector<int>> Simulation::hostContactCandidates() const {
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.id);
+  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.count);
+  auto pid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.partnerId);
+  std::vector<std::vector<int>> out(particles_.n);
+  for (int i = 0; i < particles_.n; ++i)
+    for (int s = 0; s < std::min(count(i), contacts_.capacity); ++s) out[id(i)].push_back(pid(i, s));
+  return out;
+}
+
+Vec3 Simulation::contactHistory(int a, int b) const {
+  auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.id);
+  auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.count);
+  auto pid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.partnerId);
+  auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.history);
+  for (int i = 0; i < particles_.n; ++i) {
+    if (id(i) != a) continue;
+    for (int s = 0; s < std::min(count(i), contacts_.capacity); ++s)
+      if (pid(i, s) == b) return load3(hist, i, s);
+  }
+  return Vec3{};
+}
+
+} // namespace icedem

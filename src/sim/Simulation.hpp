@@ -1,0 +1,97 @@
+#pragma once
+/// \brief The bonded-particle DEM engine: owns the device state and advances it step by step.
+#include "../../kernels/Diagnostics.hpp"
+#include "../../kernels/SortByCell.hpp"
+#include "Scene.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace icedem {
+
+/// \brief Host copy of the particle state, ordered by particle id.
+struct HostParticles {
+  std::vector<Vec3> x, v, w;
+  std::vector<double> radius, mass;
+  std::vector<int> flags;
+  std::vector<int> intactBonds;
+};
+
+/// \brief Wall-clock seconds per labelled kernel (device fenced).
+class KernelTimers {
+public:
+  bool enabled = true;
+  template <class F> void time(const char *label, F &&f) {
+    if (!enabled) {
+      f();
+      return;
+    }
+    Kokkos::Timer timer;
+    f();
+    Kokkos::fence();
+    seconds_[label] += timer.seconds();
+  }
+  const std::map<std::string, double> &seconds() const { return seconds_; }
+
+private:
+  std::map<std::string, double> seconds_;
+};
+
+class Simulation {
+public:
+  Simulation(const SimParams &params, const Scene &scene);
+
+  /// Advances one time step.
+  void step();
+  void advance(long long steps) {
+    for (long long k = 0; k < steps; ++k) step();
+  }
+
+  double time() const { return time_; }
+  long long steps() const { return steps_; }
+  int particleCount() const { return particles_.n; }
+  long long bondCountInitial() const { return bondsInitial_; }
+  long long intactBonds() const { return countIntactBondRows(particles_, bonds_) / 2; }
+  const SimParams &params() const { return params_; }
+
+  /// Force on each wall from the particles at the last step (3 per wall).
+  const std::vector<double> &wallForces() const { return wallForce_; }
+  Diagnostics diagnostics() const { return computeDiagnostics(particles_); }
+  double potentialEnergy() const {
+    return computePotentialEnergy(particles_, bonds_, contacts_, params_.bond, params_.particleContact);
+  }
+  /// Rebuilds the contact candidates now, sorting the particles into cell order first if asked.
+  void rebuildContacts(bool sort);
+  long long contactRebuilds() const { return rebuilds_; }
+  long long sorts() const { return sorts_; }
+
+  HostParticles hostParticles() const;
+  /// Contact candidates per particle id, as partner ids (for tests).
+  std::vector<std::vector<int>> hostContactCandidates() const;
+  /// Tangential history of particle id `a` towards id `b` (zero if not a candidate).
+  Vec3 contactHistory(int a, int b) const;
+
+  KernelTimers &timers() { return timers_; }
+  const ParticleState &particles() const { return particles_; }
+  const BondState &bonds() const { return bonds_; }
+
+private:
+  void computeForces(double atTime);
+
+  SimParams params_;
+  ParticleState particles_;
+  BondState bonds_;
+  ContactState contacts_, spare_;
+  CellList cells_;
+  WallView walls_;
+  int nWalls_ = 0;
+  double rMax_ = 0.0;
+  double time_ = 0.0;
+  long long steps_ = 0, bondsInitial_ = 0, rebuilds_ = 0, sorts_ = 0;
+  long long lastSortStep_ = 0;
+  std::vector<double> wallForce_;
+  KernelTimers timers_;
+};
+
+} // namespace icedem

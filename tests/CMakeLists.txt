@@ -1,0 +1,19 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(icedem_tests
+  main.cpp
+  ForceLawTest.cpp
+  ContactPhysicsTest.cpp
+  BondTest.cpp
+  NeighborTest.cpp
+  ConservationTest.cpp
+  DeterminismTest.cpp
+  BadInputTest.cpp)
+target_link_libraries(icedem_tests PRIVATE icedem_core GTest::gtest)
+target_compile_definitions(icedem_tests PRIVATE
+  ICEDEM_BINARY="$<TARGET_FILE:icedem>"
+  ICEDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(icedem_tests icedem)
+gtest_discover_tests(icedem_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
