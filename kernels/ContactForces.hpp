@@ -30,7 +30,8 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
   const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
   const Vec3 vRel = (load3(ps.v, b) + cross(load3(ps.w, b), -lb * n)) - (load3(ps.v, a) + cross(load3(ps.w, a), la * n));
   const double ma = ps.mass(a), mb = ps.mass(b);
-  return evaluateContact(law, law.normalStiffness(ra, rb), ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb);
+  const double spin = 0.5 * dot(load3(ps.w, a) + load3(ps.w, b), n);
+  return evaluateContact(law, law.normalStiffness(ra, rb), ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb, spin);
 }
 
 inline void computeContactForces(const ParticleState &ps, const BondState &bs, const ContactState &cs,

@@ -75,4 +75,10 @@ KOKKOS_INLINE_FUNCTION Vec3 rotateIntoPlane(const Vec3 &a, const Vec3 &n) {
   return Vec3{};
 }
 
+/// \brief Rotates `a` (perpendicular to unit `n`) about `n` by the angle `phi` (the pair's mean
+/// spin about the normal times dt), so that incremental quantities turn with the pair.
+KOKKOS_INLINE_FUNCTION Vec3 spinAbout(const Vec3 &a, const Vec3 &n, double phi) {
+  return ::cos(phi) * a + ::sin(phi) * cross(n, a);
+}
+
 } // namespace icedem

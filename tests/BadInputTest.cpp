@@ -1,1 +1,123 @@
+// Each class of bad input: exit status 2, a message naming key, value, what is allowed and the
+// position, and nothing written.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string err;
+};
+
+fs::path scratch() {
+  static const fs::path dir = fs::temp_directory_path() / ("icedem_badinput_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+Outcome runIcedem(const std::string &args) {
+  const fs::path errFile = scratch() / "stderr.txt";
+  const std::string cmd = std::string(ICEDEM_BINARY) + " run " + args + " -q > /dev/null 2> " + errFile.string();
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  std::ifstream in(errFile);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  o.err = ss.str();
+  return o;
+}
+
+fs::path writeCase(const std::string &name, const std::string &text) {
+  const fs::path p = scratch() / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
+const char *kValid = R"(title = "bad input base"
+[run]
+end_time = 0.001
+[ice]
+density = 920.0
+diameter = 0.032
+kn = 2.6e7
+[plate]
+length = 0.2
+width = 0.2
+)";
+
+void expectRejected(const std::string &args, const std::vector<std::string> &needles) {
+  const fs::path out = scratch() / "out";
+  fs::remove_all(out);
+  const Outcome o = runIcedem(args + " -o " + out.string());
+  EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
+  for (const auto &n : needles) EXPECT_NE(o.err.find(n), std::string::npos) << "missing '" << n << "' in: " << o.err;
+  EXPECT_FALSE(fs::exists(out)) << "output written for rejected input " << args;
+}
+
+} // namespace
+
+TEST(BadInput, ValidBaseCaseRuns) {
+  const fs::path out = scratch() / "ok";
+  fs::remove_all(out);
+  const Outcome o = runIcedem(writeCase("valid.toml", kValid).string() + " -o " + out.string());
+  EXPECT_EQ(o.status, 0) << o.err;
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "case.resolved.toml"));
+}
+
+TEST(BadInput, UnknownKey) {
+  const auto p = writeCase("unknown.toml", std::string(kValid) + "[contact]\nmu_ppp = 0.2\n");
+  expectRejected(p.string(), {"contact.mu_ppp", "unknown key", "mu_pp", "unknown.toml:12:"});
+}
+
+TEST(BadInput, WrongType) {
+  const auto p = writeCase("type.toml", std::string(kValid) + "[contact]\ne_pp = \"bouncy\"\n");
+  expectRejected(p.string(), {"contact.e_pp", "\"bouncy\"", "expected a number", "type.toml:12:"});
+}
+
+TEST(BadInput, ValueOutOfRange) {
+  const auto p = writeCase("range.toml", std::string(kValid) + "[contact]\ne_pp = 1.5\n");
+  expectRejected(p.string(), {"contact.e_pp = 1.5", "out of range", "(0, 1]", "range.toml:12:"});
+}
+
+TEST(BadInput, TemperatureAtOrAboveZero) {
+  const auto p = writeCase("temp.toml", std::string(kValid) + "[bond]\nsalinity = 6.0\ntemperature = 0.0\n");
+  expectRejected(p.string(), {"bond.temperature = 0.0", "out of range", "temp.toml:13:"});
+}
+
+TEST(BadInput, MissingFile) {
+  expectRejected((scratch() / "no_such_case.toml").string(), {"no_such_case.toml", "not found"});
+}
+
+TEST(BadInput, TomlSyntaxError) {
+  const auto p = writeCase("syntax.toml", std::string(kValid) + "[contact\nmu_pp = 0.2\n");
+  expectRejected(p.string(), {"syntax.toml:11:", "syntax error"});
+}
+
+TEST(BadInput, SetOverrideChecked) {
+  const auto p = writeCase("valid.toml", kValid);
+  expectRejected(p.string() + " --set contact.e_pp=2", {"contact.e_pp = 2", "--set", "out of range"});
+  expectRejected(p.string() + " --set run.no_such=1", {"run.no_such", "unknown key"});
+  expectRejected(p.string() + " --set novalue", {"key=value"});
+}
+
+TEST(BadInput, TimeStepAboveStableBound) {
+  const auto p = writeCase("valid.toml", kValid);
+  expectRejected(p.string() + " --set run.dt=1e-3", {"run.dt = 0.001", "exceeds the stable bound", "allowed"});
+}
+
+TEST(BadInput, InconsistentStiffness) {
+  const auto p = writeCase("valid.toml", kValid);
+  expectRejected(p.string() + " --set ice.youngs_modulus=1e7", {"youngs_modulus", "kn", "exactly one"});
+}

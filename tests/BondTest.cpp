@@ -1,1 +1,145 @@
+// Parallel bonds: failure in tension, shear and bending at the strength, and a bonded
+// cantilever against Euler-Bernoulli beam theory.
+#include "TestScenes.hpp"
+
 #include <gtest/gtest.h>
+
+using namespace icedem;
+using namespace icedem::test;
+
+namespace {
+
+struct PullResult {
+  double stressAtFailure = 0.0; // largest F/A carried before the bond let go
+  bool broke = false;
+};
+
+// Particle 0 is fixed, particle 1 driven at `velocity`; both kinematic, so the bond force is the
+// law's. The force on the fixed particle is the bond force; its maximum over the run, over the
+// bond area, is the strength reached. Each step raises the stress by < 0.1% of the strength.
+PullResult pullBond(const Vec3 &velocity, double sigmaB, double tauB, bool shearComponent) {
+  const double r = 0.01, rho = 920.0, kn = 2.6e7;
+  SimParams p = basicParams(kn, 0.9, 0.1);
+  p.bond.sigmaB = sigmaB;
+  p.bond.tauB = tauB;
+  p.bond.zeta = dampingRatioFromRestitution(0.9);
+  p.driveVelocity = velocity;
+  p.skin = 0.1 * r;
+  const double A = M_PI * r * r;
+  const double breakStretch = std::min(sigmaB, tauB) * A / (0.5 * kn);
+  p.dt = 1e-3 * breakStretch / norm(velocity);
+  Scene s;
+  s.particles.push_back(sphere({0, 0, 0}, {}, r, rho, kFixed));
+  s.particles.push_back(sphere({2 * r, 0, 0}, velocity, r, rho, kDriven));
+  s.bonds.push_back({0, 1});
+  Simulation sim(p, s);
+  PullResult out;
+  for (int k = 0; k < 20000 && !out.broke; ++k) {
+    sim.step();
+    const HostParticles h = sim.hostParticles();
+    const double f = shearComponent ? std::hypot(h.f[0].y, h.f[0].z) : h.f[0].x;
+    out.stressAtFailure = std::max(out.stressAtFailure, f / A);
+    out.broke = sim.intactBonds() == 0;
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(BondBreak, TensionAtSigmaB) {
+  const double sigmaB = 0.5e6;
+  const PullResult r = pullBond({1e-3, 0, 0}, sigmaB, 10 * sigmaB, false);
+  ASSERT_TRUE(r.broke);
+  EXPECT_NEAR(r.stressAtFailure, sigmaB, 0.01 * sigmaB);
+}
+
+TEST(BondBreak, ShearAtTauB) {
+  const double tauB = 0.25e6;
+  const PullResult r = pullBond({0, 1e-3, 0}, 10 * tauB, tauB, true);
+  ASSERT_TRUE(r.broke);
+  EXPECT_NEAR(r.stressAtFailure, tauB, 0.01 * tauB);
+}
+
+// Pure bending: the two particles spin in opposite senses about z at rate w, so the bond points
+// do not slide (no shear) and the bond bends by 2 w dt per step. It fails when
+// sigma = |M_s| R / I reaches sigma_b, i.e. it carries M = sigma_b I / R.
+TEST(BondBreak, BendingCarriesSigmaIOverR) {
+  BondLaw law;
+  law.modulus = 10e6;
+  law.ksRatio = 0.5;
+  law.lambda = 1.0;
+  law.sigmaB = 1.5e6;
+  law.tauB = 1.5e6;
+  law.zeta = 0.0;
+  const double r = 0.01;
+  const BondSection sec = bondSection(law, r, r);
+  const double mFail = law.sigmaB * sec.I / sec.R;
+  BondPair p{};
+  p.ra = p.rb = r;
+  p.ma = p.mb = 0.004;
+  p.Ia = p.Ib = 0.4 * 0.004 * r * r;
+  p.xb = {2 * r, 0, 0};
+  p.wa = {0, 0, -1.0};
+  p.wb = {0, 0, 1.0};
+  const double dt = 1e-4 * mFail / (sec.knBar * sec.I * 2.0);
+  BondIncrement st{};
+  double lastMoment = 0.0;
+  bool broke = false;
+  for (int k = 0; k < 100000 && !broke; ++k) {
+    const BondForce f = evaluateBond(law, p, 2 * r, st, dt);
+    EXPECT_LT(norm(f.state.shear), 1e-12);
+    if (f.broken) {
+      broke = true;
+      lastMoment = norm(f.state.bending);
+    }
+    st = f.state;
+  }
+  ASSERT_TRUE(broke);
+  EXPECT_NEAR(lastMoment, mFail, 0.01 * mFail);
+}
+
+// A chain of N + 1 spheres of diameter D = 2 r along x, bonded neighbour to neighbour, particle 0
+// fixed (clamped: it neither moves nor turns), loaded by gravity g on every free particle.
+//
+// Effective modulus of the chain: a bond of length L0 = 2 r bent by a relative rotation dtheta
+// carries M = kn_bar I_b dtheta, with kn_bar = E / (2 r); the curvature is kappa = dtheta / L0, so
+// the chain's bending stiffness is EI = kn_bar I_b L0 = E I_b with I_b = pi R^4 / 4 (R = r):
+// the chain is an Euler-Bernoulli beam of modulus E and second moment I_b.
+// Tip deflection of a cantilever under point loads P_k = m g at x_k = k L0 (superposition):
+//   delta = sum_k P_k x_k^2 (3 L - x_k) / (6 E I_b),  L = N L0.
+// Neglected: the chain's discreteness (moment sampled at bond midpoints, O(1/N^2) = 0.25%) and
+// shear compliance (sum of V / (ks_bar A) over bonds, about 1.5 R^2 / L^2 of it: < 1%), so the
+// measured deflection must lie within 5% of the formula.
+TEST(Cantilever, TipDeflectionMatchesEulerBernoulli) {
+  const int N = 10;
+  const double r = 0.01, rho = 920.0, E = 10e6, g = 1.0;
+  SimParams p = basicParams(0.0, 0.9, 0.1);
+  for (ContactLaw *law : {&p.particleContact, &p.wallContact}) law->modulus = E;
+  p.bond.modulus = E;
+  p.bond.zeta = 0.7; // heavy damping: only the static answer is asked for
+  p.gravity = {0, 0, -g};
+  p.skin = 0.1 * r;
+  Scene s;
+  for (int k = 0; k <= N; ++k) s.particles.push_back(sphere({2 * r * k, 0, 0}, {}, r, rho, k == 0 ? kFixed : kFree));
+  for (int k = 0; k < N; ++k) s.bonds.push_back({k, k + 1});
+  const TimeStepBound b = stableTimeStep(p, s);
+  p.dt = 0.5 * b.bound;
+  Simulation sim(p, s);
+  const double L0 = 2 * r, L = N * L0, m = sphereMass(r, rho);
+  const double EI = E * M_PI * r * r * r * r / 4.0;
+  double expected = 0.0;
+  for (int k = 1; k <= N; ++k) {
+    const double xk = k * L0;
+    expected += m * g * xk * xk * (3 * L - xk) / (6 * EI);
+  }
+  // Settle: run until the tip stops moving (kinetic energy far below the elastic energy).
+  double tip = 0.0;
+  for (int block = 0; block < 400; ++block) {
+    sim.advance(2000);
+    const Diagnostics d = sim.diagnostics();
+    tip = -sim.hostParticles().x[N].z;
+    if (d.kineticTranslation + d.kineticRotation < 1e-9 * sim.potentialEnergy()) break;
+  }
+  EXPECT_NEAR(tip, expected, 0.05 * expected) << "tip deflection " << tip << " m, Euler-Bernoulli " << expected << " m";
+  EXPECT_EQ(sim.intactBonds(), N);
+}

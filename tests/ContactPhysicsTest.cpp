@@ -1,1 +1,102 @@
+// Contact physics against analytic answers: restitution of a normal impact and Coulomb sliding.
+#include "TestScenes.hpp"
+
 #include <gtest/gtest.h>
+
+using namespace icedem;
+using namespace icedem::test;
+
+namespace {
+
+// Two equal spheres approach head-on at relative speed 2 v0; the measured restitution is the
+// ratio of relative speeds after and before. dt = contact duration / 200 so that the integrator
+// error (first order in the damping term) stays far below the 1% tolerance.
+double twoSphereRestitution(double e) {
+  const double r = 0.01, rho = 1000.0, kn = 1e5, v0 = 0.5;
+  SimParams p = basicParams(kn, e, 0.3);
+  const double meff = 0.5 * sphereMass(r, rho);
+  const double tc = M_PI * std::sqrt(meff / kn);
+  p.dt = tc / 200.0;
+  p.skin = 0.2 * r;
+  Scene s;
+  s.particles.push_back(sphere({-r - 1e-4, 0, 0}, {v0, 0, 0}, r, rho));
+  s.particles.push_back(sphere({r + 1e-4, 0, 0}, {-v0, 0, 0}, r, rho));
+  Simulation sim(p, s);
+  const long long steps = (long long)(3.0 * tc / p.dt) + 400;
+  sim.advance(steps);
+  const HostParticles h = sim.hostParticles();
+  EXPECT_GT(h.x[1].x - h.x[0].x, 2 * r); // separated again
+  return (h.v[1].x - h.v[0].x) / (2 * v0);
+}
+
+double wallRestitution(double e) {
+  const double r = 0.01, rho = 1000.0, kn = 1e5, v0 = 0.5;
+  SimParams p = basicParams(kn, e, 0.3);
+  const double m = sphereMass(r, rho);
+  const double tc = M_PI * std::sqrt(m / kn);
+  p.dt = tc / 200.0;
+  p.skin = 0.2 * r;
+  Scene s;
+  s.particles.push_back(sphere({0, 0, r + 1e-4}, {0, 0, -v0}, r, rho));
+  Wall floor;
+  floor.type = WallType::Plane;
+  floor.axis = {0, 0, 1};
+  s.walls.push_back(floor);
+  s.wallNames.push_back("floor");
+  Simulation sim(p, s);
+  sim.advance((long long)(3.0 * tc / p.dt) + 400);
+  const HostParticles h = sim.hostParticles();
+  EXPECT_GT(h.x[0].z, r);
+  return h.v[0].z / v0;
+}
+
+} // namespace
+
+TEST(Restitution, TwoSpheresNormalImpact) {
+  for (double e : {0.3, 0.9}) {
+    const double measured = twoSphereRestitution(e);
+    EXPECT_NEAR(measured, e, 0.01 * e) << "e = " << e;
+  }
+}
+
+TEST(Restitution, SphereOnWall) {
+  for (double e : {0.3, 0.9}) {
+    const double measured = wallRestitution(e);
+    EXPECT_NEAR(measured, e, 0.01 * e) << "e = " << e;
+  }
+}
+
+// A sphere resting on a plane (at its static overlap m g / K_n) is launched at v0 without spin.
+// While it slips, friction mu m g decelerates it at mu g; it rolls once v = omega r, at
+// t = 2 v0 / (7 mu g). The deceleration is measured over the middle of the slipping phase.
+TEST(SlidingFriction, DeceleratesAtMuG) {
+  const double r = 0.05, rho = 2000.0, kn = 1e6, mu = 0.3, g = 9.81, v0 = 1.0;
+  SimParams p = basicParams(kn, 0.5, mu);
+  p.gravity = {0, 0, -g};
+  const double m = sphereMass(r, rho);
+  p.dt = 0.02 * std::sqrt(m / kn);
+  p.skin = 0.1 * r;
+  Scene s;
+  s.particles.push_back(sphere({0, 0, r - m * g / kn}, {v0, 0, 0}, r, rho));
+  Wall floor;
+  floor.type = WallType::Plane;
+  floor.axis = {0, 0, 1};
+  s.walls.push_back(floor);
+  s.wallNames.push_back("floor");
+  Simulation sim(p, s);
+  const double tRoll = 2.0 * v0 / (7.0 * mu * g);
+  const long long n1 = (long long)(0.2 * tRoll / p.dt), n2 = (long long)(0.8 * tRoll / p.dt);
+  sim.advance(n1);
+  const double t1 = sim.time(), v1 = sim.hostParticles().v[0].x;
+  sim.advance(n2 - n1);
+  const double t2 = sim.time(), v2 = sim.hostParticles().v[0].x;
+  const double decel = (v1 - v2) / (t2 - t1);
+  EXPECT_NEAR(decel, mu * g, 0.02 * mu * g);
+  // Friction on the floor: -mu m g along x (the floor is pulled forward).
+  EXPECT_NEAR(sim.wallForces()[0], mu * m * g, 0.02 * mu * m * g);
+  // After the slip phase it rolls at 5/7 v0.
+  sim.advance((long long)(1.0 * tRoll / p.dt));
+  const HostParticles h = sim.hostParticles();
+  EXPECT_NEAR(h.v[0].x, 5.0 / 7.0 * v0, 0.02 * v0);
+  EXPECT_NEAR(h.w[0].y * r, h.v[0].x, 0.02 * v0);
+}

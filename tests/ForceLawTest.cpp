@@ -10,8 +10,8 @@
 using namespace icedem;
 
 TEST(ForceLaw, DampingRatioFromRestitution) {
-  // zeta = -ln e / sqrt(pi^2 + ln^2 e): e = 0.9 -> 0.033514, e = 0.3 -> 0.357857, e = 1 -> 0.
-  EXPECT_NEAR(dampingRatioFromRestitution(0.9), 0.0335143, 1e-6);
+  // zeta = -ln e / sqrt(pi^2 + ln^2 e): e = 0.9 -> 0.033518, e = 0.3 -> 0.357857, e = 1 -> 0.
+  EXPECT_NEAR(dampingRatioFromRestitution(0.9), 0.0335184, 1e-6);
   EXPECT_NEAR(dampingRatioFromRestitution(0.3), 0.3578571, 1e-6);
   EXPECT_EQ(dampingRatioFromRestitution(1.0), 0.0);
 }

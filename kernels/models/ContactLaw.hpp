@@ -40,10 +40,12 @@ struct ContactForce {
 /// \param n unit normal from a to b; \param overlap ri + rj - distance (> 0);
 /// \param vRel velocity of b's surface point relative to a's at the contact;
 /// \param history tangential spring displacement from the last step;
-/// \param leverA, leverB distances from the centres to the contact point.
+/// \param leverA, leverB distances from the centres to the contact point;
+/// \param spinAboutNormal the pair's mean angular velocity along n (turns the history with it).
 KOKKOS_INLINE_FUNCTION ContactForce evaluateContact(const ContactLaw &law, double kn, double meff, const Vec3 &n,
                                                     double overlap, const Vec3 &vRel, const Vec3 &history,
-                                                    double dt, double leverA, double leverB) {
+                                                    double dt, double leverA, double leverB,
+                                                    double spinAboutNormal = 0.0) {
   ContactForce out;
   const double cn = 2.0 * law.zeta * sqrtd(meff * kn);
   const double ks = law.ksRatio * kn;
@@ -51,7 +53,7 @@ KOKKOS_INLINE_FUNCTION ContactForce evaluateContact(const ContactLaw &law, doubl
   const double vn = dot(vRel, n); // > 0: separating
   const double fn = kn * overlap - cn * vn;
   const Vec3 vt = vRel - vn * n;
-  Vec3 xs = rotateIntoPlane(history, n) + dt * vt;
+  Vec3 xs = spinAbout(rotateIntoPlane(history, n), n, spinAboutNormal * dt) + dt * vt;
   Vec3 ft = ks * xs + cs * vt; // force on a: b drags a along
   const double ftMag = norm(ft);
   const double cap = law.mu * fabsd(fn);

@@ -77,9 +77,11 @@ KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair
   const double kN = s.knBar * s.A, kS = s.ksBar * s.A;
   const double kT = s.ksBar * s.J, kB = s.knBar * s.I;
 
+  // Old increments follow the bond: tilt with its normal, turn with the pair's mean spin about it.
+  const double spin = 0.5 * dot(p.wa + p.wb, n) * dt;
   BondIncrement st;
-  st.shear = rotateIntoPlane(old.shear, n) + (kS * dt) * vt;
-  st.bending = rotateIntoPlane(old.bending, n) + (kB * dt) * ws;
+  st.shear = spinAbout(rotateIntoPlane(old.shear, n), n, spin) + (kS * dt) * vt;
+  st.bending = spinAbout(rotateIntoPlane(old.bending, n), n, spin) + (kB * dt) * ws;
   st.twist = old.twist + kT * dt * wn;
 
   const double fn = kN * (L - L0) + 2.0 * law.zeta * sqrtd(meff * kN) * vn; // tension positive

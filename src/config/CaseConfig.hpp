@@ -18,7 +18,7 @@ struct ConfigError : std::runtime_error {
 struct RunConfig {
   double endTime = 0.1;          ///< simulated time [s]
   double dt = 0.0;               ///< time step [s]; 0: dt_safety x stable bound
-  double dtSafety = 0.5;         ///< fraction of the stable bound used when dt = 0
+  double dtSafety = 0.35;        ///< fraction of the stable bound used when dt = 0 (see README)
   int sortInterval = 100;        ///< steps between sort-by-cell (0: never)
   double skinRatio = 0.2;        ///< Verlet skin as a fraction of the largest diameter
   double recordInterval = 1e-3;  ///< simulated time between load records [s]

@@ -146,7 +146,7 @@ void describeWall(WallConfig &c, Table &t) {
 std::string where(const toml::node &node, const std::string &fallback) {
   const auto &src = node.source();
   std::ostringstream s;
-  if (src.path && *src.path == "--set") return "--set";
+  if ((src.path && *src.path == "--set") || src.begin.line == 0) return "--set";
   s << (src.path ? *src.path : fallback) << ":" << src.begin.line << ":" << src.begin.column;
   return s.str();
 }

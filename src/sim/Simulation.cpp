@@ -214,6 +214,8 @@ HostParticles Simulation::hostParticles() const {
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.v);
   auto w = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.w);
+  auto f = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.f);
+  auto t = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.t);
   auto radius = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.radius);
   auto mass = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.mass);
   auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.id);
@@ -224,6 +226,8 @@ HostParticles Simulation::hostParticles() const {
   h.x.resize(n);
   h.v.resize(n);
   h.w.resize(n);
+  h.f.resize(n);
+  h.t.resize(n);
   h.radius.resize(n);
   h.mass.resize(n);
   h.flags.resize(n);
@@ -233,6 +237,8 @@ HostParticles Simulation::hostParticles() const {
     h.x[k] = load3(x, i);
     h.v[k] = load3(v, i);
     h.w[k] = load3(w, i);
+    h.f[k] = load3(f, i);
+    h.t[k] = load3(t, i);
     h.radius[k] = radius(i);
     h.mass[k] = mass(i);
     h.flags[k] = flags(i);

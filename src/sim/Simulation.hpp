@@ -12,7 +12,7 @@ namespace icedem {
 
 /// \brief Host copy of the particle state, ordered by particle id.
 struct HostParticles {
-  std::vector<Vec3> x, v, w;
+  std::vector<Vec3> x, v, w, f, t;
   std::vector<double> radius, mass;
   std::vector<int> flags;
   std::vector<int> intactBonds;
