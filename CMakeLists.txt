@@ -25,7 +25,8 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 set(HDF5_USE_STATIC_LIBRARIES ON)
 find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(tomlplusplus REQUIRED)
+# toml++ is used header-only, so the binary does not depend on its shared library.
+find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
@@ -38,7 +39,8 @@ endfunction()
 
 add_library(icedem_config STATIC src/config/CaseFile.cpp)
 target_include_directories(icedem_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(icedem_config PRIVATE tomlplusplus::tomlplusplus)
+target_include_directories(icedem_config PRIVATE ${TOMLPP_INCLUDE_DIR})
+target_compile_definitions(icedem_config PRIVATE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
 icedem_host_only(src/config/CaseFile.cpp)
 
 add_library(icedem_core STATIC

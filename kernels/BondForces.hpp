@@ -33,8 +33,10 @@ inline void computeBondForces(const ParticleState &ps, const BondState &bs, cons
         const int idI = ps.id(i);
         for (int s = 0; s < cap; ++s) {
           const int j = bs.partner(i, s);
-          if (j < 0) break;
-          if (!bs.intact(i, s)) continue;
+          if (j < 0)
+            break;
+          if (!bs.intact(i, s))
+            continue;
           const bool iIsA = idI < ps.id(j);
           const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
           BondIncrement old;
@@ -70,7 +72,8 @@ inline long long countIntactBondRows(const ParticleState &ps, const BondState &b
       "icedem::count_bonds", RangePolicy(0, ps.n),
       KOKKOS_LAMBDA(const int i, long long &sum) {
         for (int s = 0; s < cap; ++s) {
-          if (bs.partner(i, s) < 0) break;
+          if (bs.partner(i, s) < 0)
+            break;
           sum += bs.intact(i, s) ? 1 : 0;
         }
       },

@@ -10,8 +10,10 @@ namespace icedem {
 KOKKOS_INLINE_FUNCTION bool intactBondBetween(const BondState &bs, int i, int j) {
   for (int s = 0; s < bs.capacity; ++s) {
     const int p = bs.partner(i, s);
-    if (p < 0) return false;
-    if (p == j) return bs.intact(i, s) != 0;
+    if (p < 0)
+      return false;
+    if (p == j)
+      return bs.intact(i, s) != 0;
   }
   return false;
 }
@@ -25,10 +27,12 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
   const double dist = norm(d);
   const double overlap = ra + rb - dist;
   touching = overlap > 0.0 && dist > 0.0;
-  if (!touching) return ContactForce{};
+  if (!touching)
+    return ContactForce{};
   const Vec3 n = (1.0 / dist) * d;
   const double la = ra - 0.5 * overlap, lb = rb - 0.5 * overlap;
-  const Vec3 vRel = (load3(ps.v, b) + cross(load3(ps.w, b), -lb * n)) - (load3(ps.v, a) + cross(load3(ps.w, a), la * n));
+  const Vec3 vRel =
+      (load3(ps.v, b) + cross(load3(ps.w, b), -lb * n)) - (load3(ps.v, a) + cross(load3(ps.w, a), la * n));
   const double ma = ps.mass(a), mb = ps.mass(b);
   const double spin = 0.5 * dot(load3(ps.w, a) + load3(ps.w, b), n);
   return evaluateContact(law, law.normalStiffness(ra, rb), ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb, spin);
@@ -53,7 +57,8 @@ inline void computeContactForces(const ParticleState &ps, const BondState &bs, c
           const ContactForce r = iIsA ? pairContact(ps, law, i, j, load3(cs.history, i, s), dt, touching)
                                       : pairContact(ps, law, j, i, load3(cs.history, i, s), dt, touching);
           store3(cs.history, i, s, r.history);
-          if (!touching) continue;
+          if (!touching)
+            continue;
           if (iIsA) {
             f += r.forceOnA;
             t += r.torqueOnA;

@@ -21,12 +21,14 @@ struct DiagnosticsKernel {
   unsigned value_count = 11;
   ParticleState ps;
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
-    for (unsigned k = 0; k < value_count; ++k) v[k] = 0.0;
+    for (unsigned k = 0; k < value_count; ++k)
+      v[k] = 0.0;
     v[9] = -1.0;
   }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    for (unsigned k = 0; k < 8; ++k) dst[k] += src[k];
+    for (unsigned k = 0; k < 8; ++k)
+      dst[k] += src[k];
     if (src[8] > dst[8] || (src[8] == dst[8] && src[9] > dst[9])) {
       dst[8] = src[8];
       dst[9] = src[9];
@@ -51,7 +53,8 @@ struct DiagnosticsKernel {
       v[9] = ps.id(i);
     }
     const double s = dot(x, x) + v2 + dot(w, w);
-    if (!(s == s) || s > 1e300) v[10] = 1.0; // NaN or overflow
+    if (!(s == s) || s > 1e300)
+      v[10] = 1.0; // NaN or overflow
   }
 };
 
@@ -79,8 +82,10 @@ inline double computePotentialEnergy(const ParticleState &ps, const BondState &b
       KOKKOS_LAMBDA(const int i, double &sum) {
         for (int s = 0; s < bcap; ++s) {
           const int j = bs.partner(i, s);
-          if (j < 0) break;
-          if (!bs.intact(i, s)) continue;
+          if (j < 0)
+            break;
+          if (!bs.intact(i, s))
+            continue;
           const double L = norm(load3(ps.x, j) - load3(ps.x, i));
           BondIncrement st{load3(bs.shear, i, s), load3(bs.bending, i, s), bs.twist(i, s)};
           sum += 0.5 * bondEnergy(bondLaw, ps.radius(i), ps.radius(j), L - bs.restLength(i, s), st);
@@ -88,9 +93,11 @@ inline double computePotentialEnergy(const ParticleState &ps, const BondState &b
         const int count = cs.count(i) < ccap ? cs.count(i) : ccap;
         for (int s = 0; s < count; ++s) {
           const int j = cs.partner(i, s);
-          if (intactBondBetween(bs, i, j)) continue;
+          if (intactBondBetween(bs, i, j))
+            continue;
           const double overlap = ps.radius(i) + ps.radius(j) - norm(load3(ps.x, j) - load3(ps.x, i));
-          if (overlap <= 0.0) continue;
+          if (overlap <= 0.0)
+            continue;
           const double kn = contactLaw.normalStiffness(ps.radius(i), ps.radius(j));
           const Vec3 h = load3(cs.history, i, s);
           sum += 0.5 * (0.5 * kn * overlap * overlap + 0.5 * contactLaw.ksRatio * kn * dot(h, h));

@@ -14,7 +14,8 @@ inline double integrateDrift(const ParticleState &ps, double dt, const Vec3 &gra
       "icedem::integrate_drift", RangePolicy(0, ps.n),
       KOKKOS_LAMBDA(const int i, double &localMax) {
         const int flag = ps.flags(i);
-        if (flag == kFixed) return;
+        if (flag == kFixed)
+          return;
         if (flag == kDriven) {
           store3(ps.v, i, driveVelocity);
           store3(ps.w, i, Vec3{});
@@ -27,7 +28,8 @@ inline double integrateDrift(const ParticleState &ps, double dt, const Vec3 &gra
         store3(ps.x, i, x);
         const Vec3 d = x - load3(ps.xRef, i);
         const double d2 = dot(d, d);
-        if (d2 > localMax) localMax = d2;
+        if (d2 > localMax)
+          localMax = d2;
       },
       Kokkos::Max<double>(maxDisp2));
   return maxDisp2;
@@ -37,7 +39,8 @@ inline double integrateDrift(const ParticleState &ps, double dt, const Vec3 &gra
 inline void integrateKick(const ParticleState &ps, double dt, const Vec3 &gravity) {
   Kokkos::parallel_for(
       "icedem::integrate_kick", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
-        if (ps.flags(i) != kFree) return;
+        if (ps.flags(i) != kFree)
+          return;
         const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
         store3(ps.v, i, load3(ps.v, i) + (0.5 * dt) * (invM * load3(ps.f, i) + gravity));
         store3(ps.w, i, load3(ps.w, i) + (0.5 * dt * invI) * load3(ps.t, i));

@@ -33,20 +33,25 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
         int count = 0;
         for (int dz = -1; dz <= 1; ++dz) {
           const int z = cz + dz;
-          if (z < 0 || z >= g.nz) continue;
+          if (z < 0 || z >= g.nz)
+            continue;
           for (int dy = -1; dy <= 1; ++dy) {
             const int y = cy + dy;
-            if (y < 0 || y >= g.ny) continue;
+            if (y < 0 || y >= g.ny)
+              continue;
             for (int dx = -1; dx <= 1; ++dx) {
               const int xx = cx + dx;
-              if (xx < 0 || xx >= g.nx) continue;
+              if (xx < 0 || xx >= g.nx)
+                continue;
               const int cell = (z * g.ny + y) * g.nx + xx;
               for (int k = cellStart(cell); k < cellEnd(cell); ++k) {
                 const int j = order(k);
-                if (j == i) continue;
+                if (j == i)
+                  continue;
                 const double ddx = x(j, 0) - xi, ddy = x(j, 1) - yi, ddz = x(j, 2) - zi;
                 const double cut = ri + radius(j) + skin;
-                if (ddx * ddx + ddy * ddy + ddz * ddz >= cut * cut) continue;
+                if (ddx * ddx + ddy * ddy + ddz * ddz >= cut * cut)
+                  continue;
                 if (count < cap) {
                   const int jid = id(j);
                   c.partner(i, count) = j;
@@ -70,7 +75,8 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
           }
         }
         c.count(i) = count;
-        if (count > localMax) localMax = count;
+        if (count > localMax)
+          localMax = count;
       },
       Kokkos::Max<int>(maxCount));
   return maxCount;
@@ -82,7 +88,8 @@ inline void setReferencePositions(const ParticleState &ps) {
   auto xRef = ps.xRef;
   Kokkos::parallel_for(
       "icedem::contact_reference", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
-        for (int d = 0; d < 3; ++d) xRef(i, d) = x(i, d);
+        for (int d = 0; d < 3; ++d)
+          xRef(i, d) = x(i, d);
       });
 }
 

@@ -60,7 +60,8 @@ inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellLis
   const long long maxKey = ncell * (long long)n;
   Kokkos::BinSort<KeyView, Op> sorter(keys, Op((int)ncell, 0LL, maxKey), true);
   sorter.create_permute_vector();
-  if ((int)cl.order.extent(0) != n) cl.order = IntView("icedem::cellOrder", n);
+  if ((int)cl.order.extent(0) != n)
+    cl.order = IntView("icedem::cellOrder", n);
   {
     const auto permutation = sorter.get_permute_vector();
     auto order = cl.order;
@@ -75,8 +76,10 @@ inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellLis
   Kokkos::parallel_for(
       "icedem::cell_offsets", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
         const int c = cell(order(k));
-        if (k == 0 || cell(order(k - 1)) != c) cellStart(c) = k;
-        if (k == n - 1 || cell(order(k + 1)) != c) cellEnd(c) = k + 1;
+        if (k == 0 || cell(order(k - 1)) != c)
+          cellStart(c) = k;
+        if (k == n - 1 || cell(order(k + 1)) != c)
+          cellEnd(c) = k + 1;
       });
 }
 
@@ -130,10 +133,12 @@ inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs,
           const int p = oc.partner(o, s);
           nc.partner(k, s) = p < 0 ? -1 : inverse(p);
           nc.partnerId(k, s) = oc.partnerId(o, s);
-          for (int d = 0; d < 3; ++d) nc.history(k, s, d) = oc.history(o, s, d);
+          for (int d = 0; d < 3; ++d)
+            nc.history(k, s, d) = oc.history(o, s, d);
         }
         for (int s = 0; s < nWall; ++s)
-          for (int d = 0; d < 3; ++d) nc.wallHistory(k, s, d) = oc.wallHistory(o, s, d);
+          for (int d = 0; d < 3; ++d)
+            nc.wallHistory(k, s, d) = oc.wallHistory(o, s, d);
       });
   ps = np;
   bs = nb;

@@ -44,7 +44,7 @@ struct ParticleState {
 /// the canonical frame (acting on the lower-id particle) so that both rows hold the same numbers.
 struct BondState {
   int capacity = 0;
-  Kokkos::View<int **, MemSpace> partner;         ///< partner index, -1 for an empty slot
+  Kokkos::View<int **, MemSpace> partner;          ///< partner index, -1 for an empty slot
   Kokkos::View<unsigned char **, MemSpace> intact; ///< 1 while the bond holds
   Kokkos::View<double **, MemSpace> restLength;
   Kokkos::View<double **[3], MemSpace> shear, bending;
@@ -66,10 +66,10 @@ struct BondState {
 /// tangential history of every particle against every wall.
 struct ContactState {
   int capacity = 0;
-  IntView count;                                 ///< candidates per particle
-  Kokkos::View<int **, MemSpace> partner;        ///< candidate index
-  Kokkos::View<int **, MemSpace> partnerId;      ///< candidate global id (history key)
-  Kokkos::View<double **[3], MemSpace> history;  ///< tangential spring displacement
+  IntView count;                                ///< candidates per particle
+  Kokkos::View<int **, MemSpace> partner;       ///< candidate index
+  Kokkos::View<int **, MemSpace> partnerId;     ///< candidate global id (history key)
+  Kokkos::View<double **[3], MemSpace> history; ///< tangential spring displacement
   Kokkos::View<double **[3], MemSpace> wallHistory;
 
   void allocate(int n, int cap, int nWalls) {

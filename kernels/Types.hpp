@@ -13,7 +13,7 @@ using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 /// \brief A plain 3-vector with the arithmetic that the force laws need.
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;
-  KOKKOS_INLINE_FUNCTION Vec3() = default;
+  Vec3() = default;
   KOKKOS_INLINE_FUNCTION Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
   KOKKOS_INLINE_FUNCTION Vec3 &operator+=(const Vec3 &o) {
     x += o.x;
@@ -71,7 +71,8 @@ KOKKOS_INLINE_FUNCTION Vec3 rotateIntoPlane(const Vec3 &a, const Vec3 &n) {
   const double len = norm(a);
   Vec3 t = a - dot(a, n) * n;
   const double lt = norm(t);
-  if (lt > 0.0 && len > 0.0) return (len / lt) * t;
+  if (lt > 0.0 && len > 0.0)
+    return (len / lt) * t;
   return Vec3{};
 }
 

@@ -19,11 +19,13 @@ struct WallForceKernel {
   int nWalls;
 
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
-    for (unsigned k = 0; k < value_count; ++k) v[k] = 0.0;
+    for (unsigned k = 0; k < value_count; ++k)
+      v[k] = 0.0;
   }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    for (unsigned k = 0; k < value_count; ++k) dst[k] += src[k];
+    for (unsigned k = 0; k < value_count; ++k)
+      dst[k] += src[k];
   }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type reaction) const {
     Vec3 f, t;
@@ -38,8 +40,8 @@ struct WallForceKernel {
       }
       // Operand a is the particle, b the wall (infinite mass, no spin).
       const Vec3 vRel = w.velocity - (load3(ps.v, i) + cross(load3(ps.w, i), c.lever * c.normal));
-      const ContactForce cf = evaluateContact(law, law.normalStiffness(r, 0.0), ps.mass(i), c.normal, c.overlap,
-                                              vRel, load3(cs.wallHistory, i, k), dt, c.lever, 0.0);
+      const ContactForce cf = evaluateContact(law, law.normalStiffness(r, 0.0), ps.mass(i), c.normal, c.overlap, vRel,
+                                              load3(cs.wallHistory, i, k), dt, c.lever, 0.0);
       store3(cs.wallHistory, i, k, cf.history);
       f += cf.forceOnA;
       t += cf.torqueOnA;
@@ -55,7 +57,8 @@ struct WallForceKernel {
 /// \brief Runs the wall kernel; `reaction` receives 3 doubles per wall.
 inline void computeWallForces(const ParticleState &ps, const ContactState &cs, const WallView &walls, int nWalls,
                               const ContactLaw &law, double dt, double time, double *reaction) {
-  if (nWalls == 0) return;
+  if (nWalls == 0)
+    return;
   WallForceKernel k{(unsigned)(3 * nWalls), ps, cs, walls, law, dt, time, nWalls};
   Kokkos::parallel_reduce("icedem::walls", RangePolicy(0, ps.n), k, reaction);
 }

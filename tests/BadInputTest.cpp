@@ -25,9 +25,16 @@ fs::path scratch() {
   return dir;
 }
 
+// The binary under test: ICEDEM_BINARY from the environment (a build carried to another
+// machine), else the one this suite was built with.
+std::string icedemBinary() {
+  const char *env = std::getenv("ICEDEM_BINARY");
+  return env && *env ? env : ICEDEM_BINARY;
+}
+
 Outcome runIcedem(const std::string &args) {
   const fs::path errFile = scratch() / "stderr.txt";
-  const std::string cmd = std::string(ICEDEM_BINARY) + " run " + args + " -q > /dev/null 2> " + errFile.string();
+  const std::string cmd = icedemBinary() + " run " + args + " -q > /dev/null 2> " + errFile.string();
   const int raw = std::system(cmd.c_str());
   Outcome o;
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -61,7 +68,8 @@ void expectRejected(const std::string &args, const std::vector<std::string> &nee
   fs::remove_all(out);
   const Outcome o = runIcedem(args + " -o " + out.string());
   EXPECT_EQ(o.status, 2) << args << "\n" << o.err;
-  for (const auto &n : needles) EXPECT_NE(o.err.find(n), std::string::npos) << "missing '" << n << "' in: " << o.err;
+  for (const auto &n : needles)
+    EXPECT_NE(o.err.find(n), std::string::npos) << "missing '" << n << "' in: " << o.err;
   EXPECT_FALSE(fs::exists(out)) << "output written for rejected input " << args;
 }
 
@@ -120,4 +128,35 @@ TEST(BadInput, TimeStepAboveStableBound) {
 TEST(BadInput, InconsistentStiffness) {
   const auto p = writeCase("valid.toml", kValid);
   expectRejected(p.string() + " --set ice.youngs_modulus=1e7", {"youngs_modulus", "kn", "exactly one"});
+}
+
+// Two heavily overlapping spheres fly apart far faster than run.max_speed: the run stops with
+// status 3, names the step and the cause, and keeps what it wrote (summary and loads).
+TEST(UnstableRun, StopsNamingStepAndCause) {
+  const auto p = writeCase("unstable.toml", R"(title = "overlapping spheres"
+[run]
+end_time = 0.01
+max_speed = 5.0
+[ice]
+kn = 2.6e7
+[[sphere]]
+radius = 0.05
+density = 920.0
+position = [0.0, 0.0, 0.0]
+[[sphere]]
+radius = 0.05
+density = 920.0
+position = [0.02, 0.0, 0.0]
+)");
+  const fs::path out = scratch() / "unstable_out";
+  fs::remove_all(out);
+  const Outcome o = runIcedem(p.string() + " -o " + out.string());
+  EXPECT_EQ(o.status, 3) << o.err;
+  EXPECT_NE(o.err.find("step "), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("run.max_speed"), std::string::npos) << o.err;
+  EXPECT_TRUE(fs::exists(out / "loads.csv"));
+  std::ifstream in(out / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  EXPECT_NE(ss.str().find("\"status\": \"unstable\""), std::string::npos) << ss.str();
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace icedem;
 using namespace icedem::test;
 
@@ -50,6 +52,7 @@ TEST(BondBreak, TensionAtSigmaB) {
   const double sigmaB = 0.5e6;
   const PullResult r = pullBond({1e-3, 0, 0}, sigmaB, 10 * sigmaB, false);
   ASSERT_TRUE(r.broke);
+  std::printf("tension: failure at %.6g Pa, sigma_b %.6g Pa\n", r.stressAtFailure, sigmaB);
   EXPECT_NEAR(r.stressAtFailure, sigmaB, 0.01 * sigmaB);
 }
 
@@ -57,6 +60,7 @@ TEST(BondBreak, ShearAtTauB) {
   const double tauB = 0.25e6;
   const PullResult r = pullBond({0, 1e-3, 0}, 10 * tauB, tauB, true);
   ASSERT_TRUE(r.broke);
+  std::printf("shear: failure at %.6g Pa, tau_b %.6g Pa\n", r.stressAtFailure, tauB);
   EXPECT_NEAR(r.stressAtFailure, tauB, 0.01 * tauB);
 }
 
@@ -95,6 +99,7 @@ TEST(BondBreak, BendingCarriesSigmaIOverR) {
     st = f.state;
   }
   ASSERT_TRUE(broke);
+  std::printf("bending: failure at M = %.6g N m, sigma_b I / R = %.6g N m\n", lastMoment, mFail);
   EXPECT_NEAR(lastMoment, mFail, 0.01 * mFail);
 }
 
@@ -114,14 +119,17 @@ TEST(Cantilever, TipDeflectionMatchesEulerBernoulli) {
   const int N = 10;
   const double r = 0.01, rho = 920.0, E = 10e6, g = 1.0;
   SimParams p = basicParams(0.0, 0.9, 0.1);
-  for (ContactLaw *law : {&p.particleContact, &p.wallContact}) law->modulus = E;
+  for (ContactLaw *law : {&p.particleContact, &p.wallContact})
+    law->modulus = E;
   p.bond.modulus = E;
   p.bond.zeta = 0.7; // heavy damping: only the static answer is asked for
   p.gravity = {0, 0, -g};
   p.skin = 0.1 * r;
   Scene s;
-  for (int k = 0; k <= N; ++k) s.particles.push_back(sphere({2 * r * k, 0, 0}, {}, r, rho, k == 0 ? kFixed : kFree));
-  for (int k = 0; k < N; ++k) s.bonds.push_back({k, k + 1});
+  for (int k = 0; k <= N; ++k)
+    s.particles.push_back(sphere({2 * r * k, 0, 0}, {}, r, rho, k == 0 ? kFixed : kFree));
+  for (int k = 0; k < N; ++k)
+    s.bonds.push_back({k, k + 1});
   const TimeStepBound b = stableTimeStep(p, s);
   p.dt = 0.5 * b.bound;
   Simulation sim(p, s);
@@ -132,14 +140,22 @@ TEST(Cantilever, TipDeflectionMatchesEulerBernoulli) {
     const double xk = k * L0;
     expected += m * g * xk * xk * (3 * L - xk) / (6 * EI);
   }
-  // Settle: run until the tip stops moving (kinetic energy far below the elastic energy).
+  // The per-bond damping (stiffness-proportional) barely damps the beam's first mode, so the
+  // static deflection is taken as the time average of the tip over 40 periods of that mode
+  // (omega_1 = 3.516 sqrt(EI / (m_line L^4)), m_line = m / L0) after 4 periods of transient: the
+  // average of the remaining oscillation (amplitude < 100% of the deflection) over 40 periods is
+  // within amplitude / (40 pi) < 1% of it.
+  const double omega1 = 3.516 * std::sqrt(EI / (m / L0 * L * L * L * L));
+  const long long period = (long long)(2 * M_PI / omega1 / p.dt);
+  sim.advance(4 * period);
+  const int samples = 40 * 40;
   double tip = 0.0;
-  for (int block = 0; block < 400; ++block) {
-    sim.advance(2000);
-    const Diagnostics d = sim.diagnostics();
-    tip = -sim.hostParticles().x[N].z;
-    if (d.kineticTranslation + d.kineticRotation < 1e-9 * sim.potentialEnergy()) break;
+  for (int k = 0; k < samples; ++k) {
+    sim.advance(period / 40);
+    tip += -sim.hostParticles().x[N].z / samples;
   }
-  EXPECT_NEAR(tip, expected, 0.05 * expected) << "tip deflection " << tip << " m, Euler-Bernoulli " << expected << " m";
+  std::printf("cantilever: tip deflection %.6g m, Euler-Bernoulli %.6g m (%+.2f%%), %lld steps\n", tip, expected,
+              100.0 * (tip / expected - 1.0), sim.steps());
+  EXPECT_NEAR(tip, expected, 0.05 * expected);
   EXPECT_EQ(sim.intactBonds(), N);
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <random>
 
 using namespace icedem;
@@ -23,8 +25,10 @@ Simulation freeCluster(SimParams &p) {
   for (int k = 0; k < 3; ++k)
     for (int j = 0; j < 4; ++j)
       for (int i = 0; i < 5; ++i)
-        s.particles.push_back(sphere({i * D, j * D, k * D}, {0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)}, 0.5 * D, 920.0));
-  for (auto &q : s.particles) q.w = {2 * u(rng), 2 * u(rng), 2 * u(rng)};
+        s.particles.push_back(
+            sphere({i * D, j * D, k * D}, {0.02 * u(rng), 0.02 * u(rng), 0.02 * u(rng)}, 0.5 * D, 920.0));
+  for (auto &q : s.particles)
+    q.w = {2 * u(rng), 2 * u(rng), 2 * u(rng)};
   bondNeighbours(s, 0, D * (1 + 1e-6));
   p = basicParams(2.6e5, 1.0, 0.1);
   p.skin = 0.2 * D;
@@ -41,7 +45,8 @@ TEST(MomentumConservation, FreeBondedCluster) {
   Simulation sim = freeCluster(p);
   const Diagnostics d0 = sim.diagnostics();
   double scale = 0.0; // sum of m |v|: the size of the momenta being summed
-  for (const auto &v : sim.hostParticles().v) scale += norm(v);
+  for (const auto &v : sim.hostParticles().v)
+    scale += norm(v);
   scale *= sphereMass(0.01, 920.0);
   sim.advance(10000);
   const Diagnostics d1 = sim.diagnostics();
@@ -69,6 +74,7 @@ TEST(EnergyConservation, FreeBondedClusterUndamped) {
     worst = std::max(worst, std::fabs(e - e0) / e0);
   }
   EXPECT_EQ(sim.steps(), 10000);
+  std::printf("energy: largest relative deviation %.4f over 1e4 steps\n", worst);
   EXPECT_LT(worst, 0.01) << "largest relative energy drift over 1e4 steps";
   // The energy really moved between kinetic and elastic forms (the test is not trivially idle).
   EXPECT_GT(sim.potentialEnergy(), 0.05 * e0);

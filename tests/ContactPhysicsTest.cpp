@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 using namespace icedem;
 using namespace icedem::test;
 
@@ -55,6 +57,7 @@ double wallRestitution(double e) {
 TEST(Restitution, TwoSpheresNormalImpact) {
   for (double e : {0.3, 0.9}) {
     const double measured = twoSphereRestitution(e);
+    std::printf("two spheres: e = %.2f, measured %.5f\n", e, measured);
     EXPECT_NEAR(measured, e, 0.01 * e) << "e = " << e;
   }
 }
@@ -62,6 +65,7 @@ TEST(Restitution, TwoSpheresNormalImpact) {
 TEST(Restitution, SphereOnWall) {
   for (double e : {0.3, 0.9}) {
     const double measured = wallRestitution(e);
+    std::printf("sphere on wall: e = %.2f, measured %.5f\n", e, measured);
     EXPECT_NEAR(measured, e, 0.01 * e) << "e = " << e;
   }
 }
@@ -91,6 +95,7 @@ TEST(SlidingFriction, DeceleratesAtMuG) {
   sim.advance(n2 - n1);
   const double t2 = sim.time(), v2 = sim.hostParticles().v[0].x;
   const double decel = (v1 - v2) / (t2 - t1);
+  std::printf("sliding: deceleration %.5f m/s^2, mu g %.5f m/s^2\n", decel, mu * g);
   EXPECT_NEAR(decel, mu * g, 0.02 * mu * g);
   // Friction on the floor: -mu m g along x (the floor is pulled forward).
   EXPECT_NEAR(sim.wallForces()[0], mu * m * g, 0.02 * mu * m * g);

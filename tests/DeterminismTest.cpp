@@ -5,14 +5,22 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <cstring>
 
 using namespace icedem;
 
 namespace {
 
+// The project's cases: ICEDEM_SOURCE_DIR from the environment (a build carried elsewhere), else
+// the source tree this suite was built from.
+std::string sourceDir() {
+  const char *env = std::getenv("ICEDEM_SOURCE_DIR");
+  return env && *env ? env : ICEDEM_SOURCE_DIR;
+}
+
 Simulation defaultCase(int sortInterval) {
-  const CaseConfig c = loadCase(ICEDEM_SOURCE_DIR "/cases/plate_impact.toml",
+  const CaseConfig c = loadCase(sourceDir() + "/cases/plate_impact.toml",
                                 {"plate.length=0.5", "plate.width=0.5", "sphere.0.position=[0.25, 0.25, 0.075]"});
   const Scene s = buildScene(c);
   SimParams p = buildParams(c, s);
@@ -49,7 +57,8 @@ TEST(Determinism, ResortingGivesSamePhysics) {
   EXPECT_EQ(unsorted.sorts(), 0);
   const HostParticles hs = sorted.hostParticles(), hu = unsorted.hostParticles();
   double worst = 0.0;
-  for (size_t i = 0; i < hs.x.size(); ++i) worst = std::max(worst, norm(hs.x[i] - hu.x[i]));
+  for (size_t i = 0; i < hs.x.size(); ++i)
+    worst = std::max(worst, norm(hs.x[i] - hu.x[i]));
   EXPECT_LT(worst, 1e-9);
   EXPECT_EQ(hs.intactBonds, hu.intactBonds);
   // The striker has hit the plate by then: the comparison covers contact physics too.

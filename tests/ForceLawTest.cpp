@@ -98,8 +98,8 @@ TEST(ForceLaw, BondShearIncrementAndMoments) {
   p.ma = p.mb = 0.004;
   p.Ia = p.Ib = 0.4 * 0.004 * r * r;
   p.xb = {2 * r, 0, 0};
-  p.vb = {0, 0.1, 0};      // b slides +y at 0.1 m/s
-  p.wb = {0.2, 0.0, 3.0};  // b twists about x and bends about z
+  p.vb = {0, 0.1, 0};     // b slides +y at 0.1 m/s
+  p.wb = {0.2, 0.0, 3.0}; // b twists about x and bends about z
   const BondForce f = evaluateBond(law, p, 2 * r, BondIncrement{}, dt);
   const BondSection s = bondSection(law, r, r);
   EXPECT_NEAR(s.R, 0.8 * r, 1e-15);

@@ -17,7 +17,8 @@ Scene randomPacking(int n, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> pos(0.0, 0.25), rad(0.004, 0.01);
   Scene s;
-  for (int i = 0; i < n; ++i) s.particles.push_back(sphere({pos(rng), pos(rng), 0.4 * pos(rng)}, {}, rad(rng), 920.0));
+  for (int i = 0; i < n; ++i)
+    s.particles.push_back(sphere({pos(rng), pos(rng), 0.4 * pos(rng)}, {}, rad(rng), 920.0));
   return s;
 }
 
@@ -26,10 +27,12 @@ std::set<std::pair<int, int>> bruteForce(const Scene &s, double skin) {
   const int n = int(s.particles.size());
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
-      if (i == j) continue;
+      if (i == j)
+        continue;
       const double cut = s.particles[i].radius + s.particles[j].radius + skin;
       const Vec3 d = s.particles[j].x - s.particles[i].x;
-      if (dot(d, d) < cut * cut) out.insert({i, j});
+      if (dot(d, d) < cut * cut)
+        out.insert({i, j});
     }
   return out;
 }
@@ -38,7 +41,8 @@ std::set<std::pair<int, int>> fromSimulation(const Simulation &sim) {
   std::set<std::pair<int, int>> out;
   const auto rows = sim.hostContactCandidates();
   for (int i = 0; i < int(rows.size()); ++i)
-    for (int j : rows[i]) EXPECT_TRUE(out.insert({i, j}).second) << "duplicate candidate " << i << "-" << j;
+    for (int j : rows[i])
+      EXPECT_TRUE(out.insert({i, j}).second) << "duplicate candidate " << i << "-" << j;
   return out;
 }
 

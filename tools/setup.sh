@@ -3,7 +3,8 @@
 # Debian `trilinos` source package with the project's patches, into a cache folder.
 #
 #   tools/setup.sh            packages + Kokkos (OpenMP + Serial)
-#   tools/setup.sh --cuda     also Kokkos (CUDA + Serial, sm_90) for nvcc builds
+#   tools/setup.sh --cuda     also Kokkos (CUDA + Serial, sm_90), then builds the project with
+#                             nvcc into build-cuda/ (tools/build.sh --cuda)
 #
 # Idempotent: every stage leaves a stamp and is skipped when it is there. The cache folder is
 # $ICEDEM_CACHE (default: <repo>/.cache). A Kokkos already named by Kokkos_ROOT is used instead.
@@ -13,15 +14,17 @@ shopt -s nullglob
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${ICEDEM_CACHE:-$repo/.cache}
 want_cuda=0
+project_build=1
 for arg in "$@"; do
   case $arg in
   --cuda) want_cuda=1 ;;
+  --no-project-build) project_build=0 ;;
   -h | --help)
-    sed -n 2,10p "${BASH_SOURCE[0]}"
+    sed -n 2,11p "${BASH_SOURCE[0]}"
     exit 0
     ;;
   *)
-    echo "setup.sh: unknown option '$arg' (allowed: --cuda)" >&2
+    echo "setup.sh: unknown option '$arg' (allowed: --cuda, --no-project-build)" >&2
     exit 2
     ;;
   esac
@@ -51,6 +54,7 @@ fi
 
 if [ -n "${Kokkos_ROOT:-}" ]; then
   log "Kokkos_ROOT=$Kokkos_ROOT given: not building Kokkos"
+  if [ $want_cuda -eq 1 ] && [ $project_build -eq 1 ]; then exec "$repo/tools/build.sh" --cuda; fi
   exit 0
 fi
 
@@ -119,3 +123,4 @@ if [ $want_cuda -eq 1 ]; then
     -DCMAKE_CXX_COMPILER="$kokkos_src/bin/nvcc_wrapper" -DCMAKE_CXX_FLAGS=-arch=sm_90
 fi
 log "done (cache: $cache)"
+if [ $want_cuda -eq 1 ] && [ $project_build -eq 1 ]; then exec "$repo/tools/build.sh" --cuda; fi

@@ -13,16 +13,18 @@ KOKKOS_INLINE_FUNCTION double dampingRatioFromRestitution(double e) {
 
 /// \brief Constants of one contact pair type (particle-particle or wall-particle).
 struct ContactLaw {
-  double kn = 0.0;       ///< normal stiffness [N/m] (used when modulus == 0)
-  double modulus = 0.0;  ///< Young's modulus [Pa]: kn = E pi rmin^2 / (ri + rj) when > 0
-  double ksRatio = 0.5;  ///< K_s / K_n (and C_s / C_n)
-  double zeta = 0.0;     ///< normal damping ratio, from the restitution coefficient
-  double mu = 0.0;       ///< Coulomb friction coefficient
+  double kn = 0.0;      ///< normal stiffness [N/m] (used when modulus == 0)
+  double modulus = 0.0; ///< Young's modulus [Pa]: kn = E pi rmin^2 / (ri + rj) when > 0
+  double ksRatio = 0.5; ///< K_s / K_n (and C_s / C_n)
+  double zeta = 0.0;    ///< normal damping ratio, from the restitution coefficient
+  double mu = 0.0;      ///< Coulomb friction coefficient
 
   /// Normal stiffness of a pair of radii ri, rj (rj <= 0: a wall).
   KOKKOS_INLINE_FUNCTION double normalStiffness(double ri, double rj) const {
-    if (modulus <= 0.0) return kn;
-    if (rj <= 0.0) return modulus * M_PI * ri * ri / (2.0 * ri);
+    if (modulus <= 0.0)
+      return kn;
+    if (rj <= 0.0)
+      return modulus * M_PI * ri * ri / (2.0 * ri);
     const double rmin = ri < rj ? ri : rj;
     return modulus * M_PI * rmin * rmin / (ri + rj);
   }
@@ -43,9 +45,8 @@ struct ContactForce {
 /// \param leverA, leverB distances from the centres to the contact point;
 /// \param spinAboutNormal the pair's mean angular velocity along n (turns the history with it).
 KOKKOS_INLINE_FUNCTION ContactForce evaluateContact(const ContactLaw &law, double kn, double meff, const Vec3 &n,
-                                                    double overlap, const Vec3 &vRel, const Vec3 &history,
-                                                    double dt, double leverA, double leverB,
-                                                    double spinAboutNormal = 0.0) {
+                                                    double overlap, const Vec3 &vRel, const Vec3 &history, double dt,
+                                                    double leverA, double leverB, double spinAboutNormal = 0.0) {
   ContactForce out;
   const double cn = 2.0 * law.zeta * sqrtd(meff * kn);
   const double ks = law.ksRatio * kn;

@@ -37,10 +37,12 @@ KOKKOS_INLINE_FUNCTION WallContact wallContact(const Wall &w, const Vec3 &point,
     return c;
   }
   const double h = dot(q, w.axis);
-  if (w.halfLength > 0.0 && fabsd(h) > w.halfLength) return c;
+  if (w.halfLength > 0.0 && fabsd(h) > w.halfLength)
+    return c;
   const Vec3 radial = q - h * w.axis;
   const double dist = norm(radial);
-  if (dist <= 0.0) return c;
+  if (dist <= 0.0)
+    return c;
   c.normal = (-1.0 / dist) * radial;
   c.overlap = r + w.radius - dist;
   c.lever = dist - w.radius;

@@ -11,10 +11,10 @@ enum ExitStatus : int { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUns
 
 struct RunOptions {
   std::string casePath;
-  std::string outDir;              ///< empty: runs/<case name>
-  std::vector<std::string> sets;   ///< key=value overrides
-  int threads = 0;                 ///< 0: the backend's default
-  bool quiet = false;              ///< no progress line
+  std::string outDir;            ///< empty: runs/<case name>
+  std::vector<std::string> sets; ///< key=value overrides
+  int threads = 0;               ///< 0: the backend's default
+  bool quiet = false;            ///< no progress line
 };
 
 /// \brief Initializes Kokkos (threads as given), runs `icedem run`, finalizes.

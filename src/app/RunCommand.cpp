@@ -27,8 +27,10 @@ struct KokkosSession {
   std::vector<char *> argv;
   KokkosSession(int threads, const char *argv0) {
     args.push_back(argv0);
-    if (threads > 0) args.push_back("--kokkos-threads=" + std::to_string(threads));
-    for (auto &a : args) argv.push_back(a.data());
+    if (threads > 0)
+      args.push_back("--kokkos-threads=" + std::to_string(threads));
+    for (auto &a : args)
+      argv.push_back(a.data());
     int argc = int(argv.size());
     Kokkos::initialize(argc, argv.data());
   }
@@ -41,7 +43,8 @@ int backendThreads() { return ExecSpace::concurrency(); }
 
 std::string formatDuration(double s) {
   char buf[64];
-  if (!std::isfinite(s)) return "?";
+  if (!std::isfinite(s))
+    return "?";
   if (s < 120)
     std::snprintf(buf, sizeof buf, "%.0f s", s);
   else if (s < 7200)
@@ -67,7 +70,8 @@ public:
     printed_ = true;
   }
   void finish() {
-    if (printed_ && tty_) std::fprintf(stderr, "\n");
+    if (printed_ && tty_)
+      std::fprintf(stderr, "\n");
   }
 
 private:
@@ -101,7 +105,8 @@ int runMain(const RunOptions &options, const char *argv0) {
       std::cerr << "icedem: error: " << e.what() << "\n";
       return kExitBadInput;
     }
-    const fs::path out = options.outDir.empty() ? fs::path("runs") / fs::path(config.path).stem() : fs::path(options.outDir);
+    const fs::path out =
+        options.outDir.empty() ? fs::path("runs") / fs::path(config.path).stem() : fs::path(options.outDir);
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) {
@@ -132,13 +137,14 @@ int runMain(const RunOptions &options, const char *argv0) {
     Simulation sim(params, scene);
     std::ofstream loads(out / "loads.csv");
     loads << "time_s,step,kinetic_energy_J,max_speed_m_per_s,bonds_intact";
-    for (const auto &name : scene.wallNames) loads << "," << name << "_Fx_N," << name << "_Fy_N," << name << "_Fz_N";
+    for (const auto &name : scene.wallNames)
+      loads << "," << name << "_Fx_N," << name << "_Fy_N," << name << "_Fz_N";
     loads << "\n";
     loads.precision(10);
     std::vector<double> peakWallForce(scene.walls.size(), 0.0);
     auto record = [&](const Diagnostics &d) {
-      loads << sim.time() << "," << sim.steps() << "," << d.kineticTranslation + d.kineticRotation << ","
-            << d.maxSpeed << "," << sim.intactBonds();
+      loads << sim.time() << "," << sim.steps() << "," << d.kineticTranslation + d.kineticRotation << "," << d.maxSpeed
+            << "," << sim.intactBonds();
       const auto &wf = sim.wallForces();
       for (size_t k = 0; k < scene.walls.size(); ++k) {
         loads << "," << wf[3 * k] << "," << wf[3 * k + 1] << "," << wf[3 * k + 2];
@@ -170,7 +176,8 @@ int runMain(const RunOptions &options, const char *argv0) {
           failure = s.str();
         }
         record(d);
-        if (!failure.empty()) break;
+        if (!failure.empty())
+          break;
       }
       const double wall = wallSeconds();
       if (progress.due(wall))
@@ -184,9 +191,11 @@ int runMain(const RunOptions &options, const char *argv0) {
     loads.close();
 
     JsonObject kernels;
-    for (const auto &[label, seconds] : sim.timers().seconds()) kernels.add(label, seconds);
+    for (const auto &[label, seconds] : sim.timers().seconds())
+      kernels.add(label, seconds);
     JsonObject walls;
-    for (size_t k = 0; k < scene.walls.size(); ++k) walls.add(scene.wallNames[k] + "_peak_force_N", peakWallForce[k]);
+    for (size_t k = 0; k < scene.walls.size(); ++k)
+      walls.add(scene.wallNames[k] + "_peak_force_N", peakWallForce[k]);
     JsonObject summary;
     summary.add("status", failure.empty() ? "completed" : "unstable")
         .add("message", failure)
@@ -223,7 +232,9 @@ int runMain(const RunOptions &options, const char *argv0) {
 
 int infoMain(int threads, const char *argv0) {
   KokkosSession kokkos(threads, argv0);
-  std::cout << "icedem " << "0.1.0" << "\n"
+  std::cout << "icedem "
+            << "0.1.0"
+            << "\n"
             << "Kokkos version: " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
             << KOKKOS_VERSION % 100 << "\n"
             << "default execution space: " << backendName() << "\n"

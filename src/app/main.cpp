@@ -27,7 +27,9 @@ int main(int argc, char **argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : icedem::kExitBadInput;
   }
-  if (*runCmd) return icedem::runMain(run, argv[0]);
-  if (*infoCmd) return icedem::infoMain(infoThreads, argv[0]);
+  if (*runCmd)
+    return icedem::runMain(run, argv[0]);
+  if (*infoCmd)
+    return icedem::infoMain(infoThreads, argv[0]);
   return icedem::kExitBadInput;
 }

@@ -51,10 +51,10 @@ struct BondConfig {
 
 struct PlateConfig {
   bool present = false;
-  double length = 1.0, width = 1.0; ///< along x and y [m]
-  int layers = 1;                   ///< particle layers through the thickness
-  std::string packing = "hex";      ///< "hex" (in-plane triangular) or "cubic"
-  Array3 origin{0.0, 0.0, 0.0};     ///< lower corner of the plate's particle centres
+  double length = 1.0, width = 1.0;    ///< along x and y [m]
+  int layers = 1;                      ///< particle layers through the thickness
+  std::string packing = "hex";         ///< "hex" (in-plane triangular) or "cubic"
+  Array3 origin{0.0, 0.0, 0.0};        ///< lower corner of the plate's particle centres
   std::vector<std::string> fixedEdges; ///< of "x-", "x+", "y-", "y+"
 };
 

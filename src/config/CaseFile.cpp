@@ -25,7 +25,8 @@ struct Range {
   std::string text() const {
     std::ostringstream s;
     s.precision(10);
-    if (lo == -kInf && hi == kInf) return "any finite number";
+    if (lo == -kInf && hi == kInf)
+      return "any finite number";
     if (hi == kInf) {
       s << (loInclusive ? ">= " : "> ") << lo;
     } else if (lo == -kInf) {
@@ -146,7 +147,8 @@ void describeWall(WallConfig &c, Table &t) {
 std::string where(const toml::node &node, const std::string &fallback) {
   const auto &src = node.source();
   std::ostringstream s;
-  if ((src.path && *src.path == "--set") || src.begin.line == 0) return "--set";
+  if ((src.path && *src.path == "--set") || src.begin.line == 0)
+    return "--set";
   s << (src.path ? *src.path : fallback) << ":" << src.begin.line << ":" << src.begin.column;
   return s.str();
 }
@@ -168,8 +170,10 @@ std::string show(const toml::node &node) {
 }
 
 double asNumber(const toml::node &node, const std::string &file, const std::string &key) {
-  if (auto v = node.as_floating_point()) return v->get();
-  if (auto v = node.as_integer()) return double(v->get());
+  if (auto v = node.as_floating_point())
+    return v->get();
+  if (auto v = node.as_integer())
+    return double(v->get());
   fail(node, file, key, "expected a number");
 }
 
@@ -177,21 +181,25 @@ void assign(const Entry &e, const toml::node &node, const std::string &file, con
   switch (e.kind) {
   case Kind::Double: {
     const double v = asNumber(node, file, key);
-    if (!e.range.contains(v)) fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
+    if (!e.range.contains(v))
+      fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
     *static_cast<double *>(e.target) = v;
     break;
   }
   case Kind::Int: {
     auto iv = node.as_integer();
-    if (!iv) fail(node, file, key, "expected an integer");
+    if (!iv)
+      fail(node, file, key, "expected an integer");
     const double v = double(iv->get());
-    if (!e.range.contains(v)) fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
+    if (!e.range.contains(v))
+      fail(node, file, key, "out of range; allowed: " + e.range.text() + " (" + e.help + ")");
     *static_cast<int *>(e.target) = int(iv->get());
     break;
   }
   case Kind::String: {
     auto sv = node.as_string();
-    if (!sv) fail(node, file, key, "expected a string");
+    if (!sv)
+      fail(node, file, key, "expected a string");
     const std::string v = sv->get();
     if (!e.choices.empty()) {
       bool ok = false;
@@ -200,36 +208,42 @@ void assign(const Entry &e, const toml::node &node, const std::string &file, con
         ok = ok || c == v;
         list += (list.empty() ? "\"" : ", \"") + c + "\"";
       }
-      if (!ok) fail(node, file, key, "not allowed; allowed: " + list);
+      if (!ok)
+        fail(node, file, key, "not allowed; allowed: " + list);
     }
     *static_cast<std::string *>(e.target) = v;
     break;
   }
   case Kind::Vec3: {
     auto arr = node.as_array();
-    if (!arr || arr->size() != 3) fail(node, file, key, "expected an array of 3 numbers");
+    if (!arr || arr->size() != 3)
+      fail(node, file, key, "expected an array of 3 numbers");
     Array3 v;
     for (int k = 0; k < 3; ++k) {
       v[k] = asNumber(*arr->get(k), file, key);
-      if (!std::isfinite(v[k])) fail(node, file, key, "expected finite numbers");
+      if (!std::isfinite(v[k]))
+        fail(node, file, key, "expected finite numbers");
     }
     *static_cast<Array3 *>(e.target) = v;
     break;
   }
   case Kind::StringList: {
     auto arr = node.as_array();
-    if (!arr) fail(node, file, key, "expected an array of strings");
+    if (!arr)
+      fail(node, file, key, "expected an array of strings");
     std::vector<std::string> out;
     for (const auto &item : *arr) {
       auto sv = item.as_string();
-      if (!sv) fail(node, file, key, "expected an array of strings");
+      if (!sv)
+        fail(node, file, key, "expected an array of strings");
       bool ok = e.choices.empty();
       std::string list;
       for (const auto &c : e.choices) {
         ok = ok || c == sv->get();
         list += (list.empty() ? "\"" : ", \"") + c + "\"";
       }
-      if (!ok) fail(item, file, key, "element \"" + sv->get() + "\" not allowed; allowed: " + list);
+      if (!ok)
+        fail(item, file, key, "element \"" + sv->get() + "\" not allowed; allowed: " + list);
       out.push_back(sv->get());
     }
     *static_cast<std::vector<std::string> *>(e.target) = out;
@@ -243,10 +257,12 @@ void parseTable(const Table &schema, const toml::table &tbl, const std::string &
     const std::string key = prefix + std::string(k.str());
     const Entry *found = nullptr;
     for (const auto &e : schema.entries)
-      if (e.key == k.str()) found = &e;
+      if (e.key == k.str())
+        found = &e;
     if (!found) {
       std::string list;
-      for (const auto &e : schema.entries) list += (list.empty() ? "" : ", ") + e.key;
+      for (const auto &e : schema.entries)
+        list += (list.empty() ? "" : ", ") + e.key;
       fail(node, file, key, "unknown key; allowed in [" + schema.name + "]: " + list);
     }
     assign(*found, node, file, key);
@@ -270,7 +286,8 @@ void applyOverride(toml::table &doc, const std::string &text) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set " + text + ": expected key=value (for example --set run.end_time=0.5)");
   std::string key = text.substr(0, eq), value = text.substr(eq + 1);
-  while (!key.empty() && key.back() == ' ') key.pop_back();
+  while (!key.empty() && key.back() == ' ')
+    key.pop_back();
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, std::string_view("--set"));
@@ -283,11 +300,13 @@ void applyOverride(toml::table &doc, const std::string &text) {
   }
   std::vector<std::string> parts;
   std::stringstream ss(key);
-  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  for (std::string p; std::getline(ss, p, '.');)
+    parts.push_back(p);
   toml::node *cur = &doc;
   for (size_t k = 0; k + 1 < parts.size(); ++k) {
     if (auto t = cur->as_table()) {
-      if (!t->contains(parts[k])) t->insert(parts[k], toml::table{});
+      if (!t->contains(parts[k]))
+        t->insert(parts[k], toml::table{});
       cur = t->get(parts[k]);
     } else if (auto a = cur->as_array()) {
       char *end = nullptr;
@@ -300,7 +319,8 @@ void applyOverride(toml::table &doc, const std::string &text) {
     }
   }
   auto t = cur->as_table();
-  if (!t) throw ConfigError("--set " + text + ": cannot set " + key);
+  if (!t)
+    throw ConfigError("--set " + text + ": cannot set " + key);
   t->insert_or_assign(parts.back(), *parsed.get("v"));
 }
 
@@ -316,7 +336,8 @@ void checkCrossFields(const CaseConfig &c) {
     throw ConfigError(f + ": the case has no particles: give a [plate] or at least one [[sphere]]");
   for (const auto &w : c.walls) {
     const double a2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
-    if (!(a2 > 0)) throw ConfigError(f + ": wall '" + w.name + "': axis must be a non-zero vector");
+    if (!(a2 > 0))
+      throw ConfigError(f + ": wall '" + w.name + "': axis must be a non-zero vector");
     if (w.type == "cylinder" && !(w.radius > 0))
       throw ConfigError(f + ": wall '" + w.name + "': a cylinder needs radius > 0");
   }
@@ -336,7 +357,8 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
   } catch (const std::exception &err) {
     throw ConfigError(path + ": cannot read the case file (" + err.what() + ")");
   }
-  for (const auto &o : overrides) applyOverride(doc, o);
+  for (const auto &o : overrides)
+    applyOverride(doc, o);
 
   CaseConfig c;
   c.path = path;
@@ -345,25 +367,31 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
     const std::string name(k.str());
     if (name == "title") {
       auto sv = node.as_string();
-      if (!sv) fail(node, path, name, "expected a string");
+      if (!sv)
+        fail(node, path, name, "expected a string");
       c.title = sv->get();
       continue;
     }
     bool done = false;
     for (auto &[tname, describe] : singles) {
-      if (tname != name) continue;
+      if (tname != name)
+        continue;
       auto tbl = node.as_table();
-      if (!tbl) fail(node, path, name, "expected a table [" + name + "]");
+      if (!tbl)
+        fail(node, path, name, "expected a table [" + name + "]");
       Table schema;
       describe(schema);
       parseTable(schema, *tbl, path, name + ".");
-      if (name == "plate") c.plate.present = true;
+      if (name == "plate")
+        c.plate.present = true;
       done = true;
     }
-    if (done) continue;
+    if (done)
+      continue;
     if (name == "sphere" || name == "wall") {
       auto arr = node.as_array();
-      if (!arr || !arr->is_array_of_tables()) fail(node, path, name, "expected [[" + name + "]] tables");
+      if (!arr || !arr->is_array_of_tables())
+        fail(node, path, name, "expected [[" + name + "]] tables");
       for (size_t idx = 0; idx < arr->size(); ++idx) {
         Table schema;
         const std::string prefix = name + "." + std::to_string(idx) + ".";
@@ -379,7 +407,8 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
       }
       continue;
     }
-    fail(node, path, name, "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, [[sphere]], [[wall]]");
+    fail(node, path, name,
+         "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, [[sphere]], [[wall]]");
   }
   checkCrossFields(c);
   return c;
@@ -390,9 +419,15 @@ toml::table tableOf(const Table &schema) {
   toml::table t;
   for (const auto &e : schema.entries) {
     switch (e.kind) {
-    case Kind::Double: t.insert(e.key, *static_cast<const double *>(e.target)); break;
-    case Kind::Int: t.insert(e.key, int64_t(*static_cast<const int *>(e.target))); break;
-    case Kind::String: t.insert(e.key, *static_cast<const std::string *>(e.target)); break;
+    case Kind::Double:
+      t.insert(e.key, *static_cast<const double *>(e.target));
+      break;
+    case Kind::Int:
+      t.insert(e.key, int64_t(*static_cast<const int *>(e.target)));
+      break;
+    case Kind::String:
+      t.insert(e.key, *static_cast<const std::string *>(e.target));
+      break;
     case Kind::Vec3: {
       const auto &v = *static_cast<const Array3 *>(e.target);
       t.insert(e.key, toml::array{v[0], v[1], v[2]});
@@ -400,7 +435,8 @@ toml::table tableOf(const Table &schema) {
     }
     case Kind::StringList: {
       toml::array a;
-      for (const auto &s : *static_cast<const std::vector<std::string> *>(e.target)) a.push_back(s);
+      for (const auto &s : *static_cast<const std::vector<std::string> *>(e.target))
+        a.push_back(s);
       t.insert(e.key, a);
       break;
     }
@@ -415,13 +451,15 @@ std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pa
   toml::table doc;
   doc.insert("title", c.title);
   for (auto &[name, describe] : singleTables(c)) {
-    if (name == "plate" && !c.plate.present) continue;
+    if (name == "plate" && !c.plate.present)
+      continue;
     Table schema;
     describe(schema);
     doc.insert(name, tableOf(schema));
   }
   for (auto [name, count] : {std::pair<std::string, size_t>{"sphere", c.spheres.size()}, {"wall", c.walls.size()}}) {
-    if (count == 0) continue;
+    if (count == 0)
+      continue;
     toml::array arr;
     for (size_t k = 0; k < count; ++k) {
       Table schema;
@@ -434,7 +472,8 @@ std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pa
     doc.insert(name, arr);
   }
   toml::table d;
-  for (const auto &[k, v] : derived) d.insert(k, v);
+  for (const auto &[k, v] : derived)
+    d.insert(k, v);
   doc.insert("derived", d);
   std::ostringstream s;
   s << "# icedem: fully resolved case (every parameter, defaults included, and derived values)\n"

@@ -16,7 +16,9 @@ Vec3 vec(const Array3 &a) { return {a[0], a[1], a[2]}; }
 void bondNeighbours(Scene &scene, int first, double maxDistance) {
   const int end = int(scene.particles.size());
   const double inv = 1.0 / maxDistance;
-  auto key = [&](long long ix, long long iy, long long iz) { return (ix * 73856093LL) ^ (iy * 19349663LL) ^ (iz * 83492791LL); };
+  auto key = [&](long long ix, long long iy, long long iz) {
+    return (ix * 73856093LL) ^ (iy * 19349663LL) ^ (iz * 83492791LL);
+  };
   std::unordered_multimap<long long, int> hash;
   hash.reserve(size_t(end - first));
   auto cellOf = [&](const Vec3 &x, long long c[3]) {
@@ -39,9 +41,11 @@ void bondNeighbours(Scene &scene, int first, double maxDistance) {
           auto range = hash.equal_range(key(c[0] + dx, c[1] + dy, c[2] + dz));
           for (auto it = range.first; it != range.second; ++it) {
             const int j = it->second;
-            if (j <= i) continue;
+            if (j <= i)
+              continue;
             const Vec3 d = scene.particles[j].x - scene.particles[i].x;
-            if (dot(d, d) <= d2max) scene.bonds.push_back({i, j});
+            if (dot(d, d) <= d2max)
+              scene.bonds.push_back({i, j});
           }
         }
   }
@@ -60,7 +64,9 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
   const int rows = int(std::floor(plate.width / rowSpacing + 1e-9)) + 1;
   const int cols = int(std::floor(plate.length / D + 1e-9)) + 1;
   const Vec3 o = vec(plate.origin);
-  auto has = [&](const char *edge) { return std::find(plate.fixedEdges.begin(), plate.fixedEdges.end(), edge) != plate.fixedEdges.end(); };
+  auto has = [&](const char *edge) {
+    return std::find(plate.fixedEdges.begin(), plate.fixedEdges.end(), edge) != plate.fixedEdges.end();
+  };
   const bool xm = has("x-"), xp = has("x+"), ym = has("y-"), yp = has("y+");
   for (int l = 0; l < plate.layers; ++l)
     for (int r = 0; r < rows; ++r) {
@@ -82,7 +88,8 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
 
 Scene buildScene(const CaseConfig &config) {
   Scene scene;
-  if (config.plate.present) addPlate(scene, config.plate, config.ice.diameter, config.ice.density);
+  if (config.plate.present)
+    addPlate(scene, config.plate, config.ice.diameter, config.ice.density);
   for (const auto &s : config.spheres) {
     SceneParticle p;
     p.x = vec(s.position);
@@ -123,25 +130,28 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.bond.ksRatio = ice.ksRatio;
   p.bond.lambda = c.bond.radiusRatio;
   double beta = 1.0;
-  if (c.bond.salinity >= 0) beta = brineStrengthReduction(brineVolumeFraction(c.bond.salinity, c.bond.temperature));
+  if (c.bond.salinity >= 0)
+    beta = brineStrengthReduction(brineVolumeFraction(c.bond.salinity, c.bond.temperature));
   p.bond.sigmaB = beta * c.bond.sigmaBMax;
   p.bond.tauB = c.bond.tauRatio * p.bond.sigmaB;
   p.bond.zeta = c.bond.dampingRatio < 0 ? p.particleContact.zeta : c.bond.dampingRatio;
 
   p.gravity = vec(c.run.gravity);
   double dMax = 0.0;
-  for (const auto &q : scene.particles) dMax = std::max(dMax, 2.0 * q.radius);
+  for (const auto &q : scene.particles)
+    dMax = std::max(dMax, 2.0 * q.radius);
   p.skin = c.run.skinRatio * dMax;
   p.sortInterval = c.run.sortInterval;
 
   const TimeStepBound b = stableTimeStep(p, scene);
-  if (boundOut) *boundOut = b;
+  if (boundOut)
+    *boundOut = b;
   if (c.run.dt > 0.0) {
     if (c.run.dt > b.bound) {
       std::ostringstream s;
-      s << c.path << ": run.dt = " << c.run.dt << " s exceeds the stable bound " << b.bound
-        << " s (stiffest spring " << b.stiffness << " N/m on the lightest particle " << b.mass
-        << " kg); allowed: 0 < dt <= " << b.bound << ", or dt = 0 for dt_safety x bound";
+      s << c.path << ": run.dt = " << c.run.dt << " s exceeds the stable bound " << b.bound << " s (stiffest spring "
+        << b.stiffness << " N/m on the lightest particle " << b.mass << " kg); allowed: 0 < dt <= " << b.bound
+        << ", or dt = 0 for dt_safety x bound";
       throw ConfigError(s.str());
     }
     p.dt = c.run.dt;

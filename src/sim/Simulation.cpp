@@ -14,7 +14,8 @@ namespace icedem {
 
 TimeStepBound stableTimeStep(const SimParams &params, const Scene &scene) {
   TimeStepBound out;
-  if (scene.particles.empty()) return out;
+  if (scene.particles.empty())
+    return out;
   double rMin = 1e300, rMax = 0.0, mMin = 1e300;
   for (const auto &p : scene.particles) {
     rMin = std::min(rMin, p.radius);
@@ -46,7 +47,8 @@ TimeStepBound stableTimeStep(const SimParams &params, const Scene &scene) {
 
 Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(params) {
   const int n = int(scene.particles.size());
-  if (n == 0) throw std::invalid_argument("Simulation: the scene has no particles");
+  if (n == 0)
+    throw std::invalid_argument("Simulation: the scene has no particles");
   particles_.allocate(n);
   auto x = Kokkos::create_mirror_view(particles_.x);
   auto v = Kokkos::create_mirror_view(particles_.v);
@@ -142,7 +144,8 @@ void Simulation::rebuildContacts(bool sort) {
   const long long cellLimit = std::max<long long>(8LL * n, 4096);
   for (;;) {
     long long dims[3];
-    for (int d = 0; d < 3; ++d) dims[d] = (long long)std::floor((hi[d] - lo[d]) / size) + 1;
+    for (int d = 0; d < 3; ++d)
+      dims[d] = (long long)std::floor((hi[d] - lo[d]) / size) + 1;
     cells = dims[0] * dims[1] * dims[2];
     if (cells <= cellLimit) {
       grid.nx = int(dims[0]);
@@ -202,7 +205,8 @@ void Simulation::step() {
                [&] { maxDisp2 = integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
-  if (maxDisp2 > half * half) rebuildContacts(sortDue);
+  if (maxDisp2 > half * half)
+    rebuildContacts(sortDue);
   computeForces(time_ + dt);
   timers_.time("icedem::integrate_kick", [&] { integrateKick(particles_, dt, params_.gravity); });
   time_ += dt;
@@ -242,7 +246,8 @@ HostParticles Simulation::hostParticles() const {
     h.radius[k] = radius(i);
     h.mass[k] = mass(i);
     h.flags[k] = flags(i);
-    for (int s = 0; s < bonds_.capacity && partner(i, s) >= 0; ++s) h.intactBonds[k] += intact(i, s);
+    for (int s = 0; s < bonds_.capacity && partner(i, s) >= 0; ++s)
+      h.intactBonds[k] += intact(i, s);
   }
   return h;
 }
@@ -253,7 +258,8 @@ std::vector<std::vector<int>> Simulation::hostContactCandidates() const {
   auto pid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.partnerId);
   std::vector<std::vector<int>> out(particles_.n);
   for (int i = 0; i < particles_.n; ++i)
-    for (int s = 0; s < std::min(count(i), contacts_.capacity); ++s) out[id(i)].push_back(pid(i, s));
+    for (int s = 0; s < std::min(count(i), contacts_.capacity); ++s)
+      out[id(i)].push_back(pid(i, s));
   return out;
 }
 
@@ -263,9 +269,11 @@ Vec3 Simulation::contactHistory(int a, int b) const {
   auto pid = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.partnerId);
   auto hist = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.history);
   for (int i = 0; i < particles_.n; ++i) {
-    if (id(i) != a) continue;
+    if (id(i) != a)
+      continue;
     for (int s = 0; s < std::min(count(i), contacts_.capacity); ++s)
-      if (pid(i, s) == b) return load3(hist, i, s);
+      if (pid(i, s) == b)
+        return load3(hist, i, s);
   }
   return Vec3{};
 }

@@ -45,7 +45,8 @@ public:
   /// Advances one time step.
   void step();
   void advance(long long steps) {
-    for (long long k = 0; k < steps; ++k) step();
+    for (long long k = 0; k < steps; ++k)
+      step();
   }
 
   double time() const { return time_; }

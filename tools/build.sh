@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Configures and builds icedem: OpenMP into build/ (default) or, with --cuda, CUDA (sm_90) into
+# build-cuda/. Runs tools/setup.sh first (cached), so a fresh clone needs nothing else.
+# A Kokkos named by the environment variable Kokkos_ROOT is used instead of the project's own.
+#   tools/build.sh [--cuda] [extra cmake -D options]
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cache=${ICEDEM_CACHE:-$repo/.cache}
+flavour=openmp
+extra=()
+for arg in "$@"; do
+  case $arg in
+  --cuda) flavour=cuda ;;
+  -D*) extra+=("$arg") ;;
+  *)
+    echo "build.sh: unknown option '$arg' (allowed: --cuda, -D<cmake option>)" >&2
+    exit 2
+    ;;
+  esac
+done
+
+if [ $flavour = cuda ]; then
+  "$repo/tools/setup.sh" --cuda --no-project-build
+  builddir=$repo/build-cuda
+  export PATH=/usr/local/cuda/bin:$PATH
+  kokkos=${Kokkos_ROOT:-$cache/kokkos-cuda}
+  # nvcc_wrapper as the C++ compiler: from the Kokkos install (or its source tree).
+  wrapper=$kokkos/bin/nvcc_wrapper
+  [ -x "$wrapper" ] || wrapper=$cache/kokkos-3.4.01-src/bin/nvcc_wrapper
+  compiler=(-DCMAKE_CXX_COMPILER="$wrapper")
+else
+  "$repo/tools/setup.sh"
+  builddir=$repo/build
+  kokkos=${Kokkos_ROOT:-$cache/kokkos-openmp}
+  compiler=()
+fi
+
+if [ ! -f "$builddir/CMakeCache.txt" ]; then
+  cmake -S "$repo" -B "$builddir" -DCMAKE_BUILD_TYPE=Release -DKokkos_ROOT="$kokkos" "${compiler[@]}" "${extra[@]}"
+elif [ ${#extra[@]} -gt 0 ]; then
+  cmake "$builddir" "${extra[@]}"
+fi
+cmake --build "$builddir" -j "$(nproc)"

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Packs the CUDA build into a self-contained folder for a GPU node without network:
+# the icedem and test binaries (Kokkos linked statically), the CUDA runtime they link, the cases
+# and a run-tests.sh that runs the whole suite there.
+#   tools/gpu_bundle.sh [DIR]     (default DIR: gpu-bundle/; builds build-cuda/ first if needed)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+dest=${1:-$repo/gpu-bundle}
+"$repo/tools/build.sh" --cuda >&2
+rm -rf "$dest"
+mkdir -p "$dest/lib"
+cp "$repo/build-cuda/icedem" "$repo/build-cuda/tests/icedem_tests" "$dest/"
+cp -r "$repo/cases" "$dest/cases"
+# The CUDA runtime the binaries were linked against (libcudart.so.N).
+for lib in $(ldd "$repo/build-cuda/icedem" | awk '/libcudart/ {print $3}'); do cp -L "$lib" "$dest/lib/"; done
+cat >"$dest/run-tests.sh" <<'EOS'
+#!/usr/bin/env bash
+# Runs the icedem test suite on this node's GPU from the bundle folder.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+export LD_LIBRARY_PATH=$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+export ICEDEM_BINARY=$here/icedem ICEDEM_SOURCE_DIR=$here
+cd "$here"
+exec ./icedem_tests "$@"
+EOS
+cat >"$dest/icedem.sh" <<'EOS'
+#!/usr/bin/env bash
+# Runs icedem from the bundle folder with its CUDA runtime.
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+export LD_LIBRARY_PATH=$here/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
+exec "$here/icedem" "$@"
+EOS
+chmod +x "$dest/run-tests.sh" "$dest/icedem.sh"
+echo "bundle in $dest ($(du -sh "$dest" | cut -f1))"
