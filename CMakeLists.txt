@@ -9,6 +9,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ICEDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+# sqrt without the errno branch (the code never relies on errno from math functions).
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 
 # Kokkos: an installed one, one named by -DKokkos_ROOT, or the one tools/setup.sh built.
 if(NOT Kokkos_ROOT AND NOT DEFINED ENV{Kokkos_ROOT})

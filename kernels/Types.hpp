@@ -65,21 +65,17 @@ template <class V> KOKKOS_INLINE_FUNCTION void store3(const V &v, int i, int s, 
   v(i, s, 2) = a.z;
 }
 
-/// \brief Removes the component of `a` along unit `n` and keeps its length (rotation of an
-/// incremental tangential quantity into the new tangent plane).
-KOKKOS_INLINE_FUNCTION Vec3 rotateIntoPlane(const Vec3 &a, const Vec3 &n) {
-  const double len = norm(a);
-  Vec3 t = a - dot(a, n) * n;
-  const double lt = norm(t);
-  if (lt > 0.0 && len > 0.0)
-    return (len / lt) * t;
-  return Vec3{};
-}
-
-/// \brief Rotates `a` (perpendicular to unit `n`) about `n` by the angle `phi` (the pair's mean
-/// spin about the normal times dt), so that incremental quantities turn with the pair.
-KOKKOS_INLINE_FUNCTION Vec3 spinAbout(const Vec3 &a, const Vec3 &n, double phi) {
-  return ::cos(phi) * a + ::sin(phi) * cross(n, a);
+/// \brief Carries an incremental tangential quantity `a` along with a pair: removes its
+/// component along the new unit normal `n` (the normal has tilted), turns it about `n` by the
+/// small angle `phi` (the pair's mean spin along n times dt), and keeps its length.
+KOKKOS_INLINE_FUNCTION Vec3 followPair(const Vec3 &a, const Vec3 &n, double phi) {
+  const double a2 = dot(a, a);
+  const double an = dot(a, n);
+  const Vec3 t = a - an * n;
+  const double t2 = (a2 - an * an) * (1.0 + phi * phi); // |t + phi n x t|^2
+  if (!(t2 > 0.0))
+    return Vec3{};
+  return sqrtd(a2 / t2) * (t + phi * cross(n, t));
 }
 
 } // namespace icedem

@@ -54,7 +54,7 @@ KOKKOS_INLINE_FUNCTION ContactForce evaluateContact(const ContactLaw &law, doubl
   const double vn = dot(vRel, n); // > 0: separating
   const double fn = kn * overlap - cn * vn;
   const Vec3 vt = vRel - vn * n;
-  Vec3 xs = spinAbout(rotateIntoPlane(history, n), n, spinAboutNormal * dt) + dt * vt;
+  Vec3 xs = followPair(history, n, spinAboutNormal * dt) + dt * vt;
   Vec3 ft = ks * xs + cs * vt; // force on a: b drags a along
   const double ftMag = norm(ft);
   const double cap = law.mu * fabsd(fn);

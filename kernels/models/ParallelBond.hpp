@@ -72,25 +72,35 @@ KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair
   const double wn = dot(wRel, n);
   const Vec3 ws = wRel - wn * n;
 
-  const double meff = p.ma * p.mb / (p.ma + p.mb);
-  const double Ieff = p.Ia * p.Ib / (p.Ia + p.Ib);
-  const double kN = s.knBar * s.A, kS = s.ksBar * s.A;
-  const double kT = s.ksBar * s.J, kB = s.knBar * s.I;
+  const double kN = s.knBar * s.A, kS = law.ksRatio * kN;
+  const double kB = s.knBar * s.I, kT = 2.0 * law.ksRatio * kB; // J = 2 I
 
   // Old increments follow the bond: tilt with its normal, turn with the pair's mean spin about it.
   const double spin = 0.5 * dot(p.wa + p.wb, n) * dt;
   BondIncrement st;
-  st.shear = spinAbout(rotateIntoPlane(old.shear, n), n, spin) + (kS * dt) * vt;
-  st.bending = spinAbout(rotateIntoPlane(old.bending, n), n, spin) + (kB * dt) * ws;
+  st.shear = followPair(old.shear, n, spin) + (kS * dt) * vt;
+  st.bending = followPair(old.bending, n, spin) + (kB * dt) * ws;
   st.twist = old.twist + kT * dt * wn;
 
-  const double fn = kN * (L - L0) + 2.0 * law.zeta * sqrtd(meff * kN) * vn; // tension positive
-  const Vec3 fs = st.shear + (2.0 * law.zeta * sqrtd(meff * kS)) * vt;
-  const double mt = st.twist + 2.0 * law.zeta * sqrtd(Ieff * kT) * wn;
-  const Vec3 mb = st.bending + (2.0 * law.zeta * sqrtd(Ieff * kB)) * ws;
+  double fn = kN * (L - L0); // tension positive
+  Vec3 fs = st.shear, mb = st.bending;
+  double mt = st.twist;
+  if (law.zeta > 0.0) {
+    // Viscous damping of every mode: c = 2 zeta sqrt(m_eff k), C_s / C_n = sqrt(K_s / K_n).
+    const double cN = 2.0 * law.zeta * sqrtd(p.ma * p.mb / (p.ma + p.mb) * kN);
+    const double cB = 2.0 * law.zeta * sqrtd(p.Ia * p.Ib / (p.Ia + p.Ib) * kB);
+    const double rootRatio = sqrtd(law.ksRatio);
+    fn += cN * vn;
+    fs += (cN * rootRatio) * vt;
+    mt += cB * 1.4142135623730951 * rootRatio * wn;
+    mb += cB * ws;
+  }
 
-  out.sigma = fn / s.A + norm(mb) * s.R / s.I;
-  out.tau = norm(fs) / s.A + fabsd(mt) * s.R / s.J;
+  // sigma = F_n / A + |M_s| R / I, tau = |F_s| / A + |M_n| R / J, with R / I = 4 / (A R).
+  const double invA = 1.0 / s.A;
+  const double rOverI = 4.0 * invA / s.R;
+  out.sigma = fn * invA + norm(mb) * rOverI;
+  out.tau = norm(fs) * invA + fabsd(mt) * 0.5 * rOverI;
   out.broken = out.sigma >= law.sigmaB || out.tau >= law.tauB;
 
   const Vec3 moment = mt * n + mb;
