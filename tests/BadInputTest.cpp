@@ -160,3 +160,24 @@ position = [0.02, 0.0, 0.0]
   ss << in.rdbuf();
   EXPECT_NE(ss.str().find("\"status\": \"unstable\""), std::string::npos) << ss.str();
 }
+
+// case.resolved.toml is itself a valid case: run from it, icedem resolves it to the same file.
+TEST(ResolvedCase, RunsAndResolvesToItself) {
+  const fs::path first = scratch() / "resolved_a", second = scratch() / "resolved_b";
+  fs::remove_all(first);
+  fs::remove_all(second);
+  ASSERT_EQ(runIcedem(writeCase("valid.toml", kValid).string() + " -o " + first.string()).status, 0);
+  const Outcome o = runIcedem((first / "case.resolved.toml").string() + " -o " + second.string());
+  ASSERT_EQ(o.status, 0) << o.err;
+  auto body = [](const fs::path &p) {
+    std::ifstream in(p);
+    std::string line, out;
+    while (std::getline(in, line))
+      if (line.rfind("# source:", 0) != 0) out += line + "\n";
+    return out;
+  };
+  const std::string a = body(first / "case.resolved.toml"), b = body(second / "case.resolved.toml");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a.find("[derived]"), std::string::npos);
+  EXPECT_NE(a.find("dt_stable_bound = "), std::string::npos);
+}

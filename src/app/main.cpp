@@ -13,7 +13,9 @@ int main(int argc, char **argv) {
   auto *runCmd = app.add_subcommand("run", "run a case");
   runCmd->add_option("case", run.casePath, "case file (TOML)")->required();
   runCmd->add_option("-o,--output", run.outDir, "output folder (default: runs/<case name>)");
-  runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")->take_all();
+  runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   runCmd->add_option("--threads", run.threads, "host threads (OpenMP backend)");
   runCmd->add_flag("-q,--quiet", run.quiet, "no progress line");
 

@@ -52,6 +52,8 @@ struct Entry {
   Range range;
   std::vector<std::string> choices; // for strings and string lists
   std::string help;
+  bool hasUnset = false; // a number whose default means "not given"
+  double unset = 0.0;
 };
 
 struct Table {
@@ -59,6 +61,10 @@ struct Table {
   std::vector<Entry> entries;
   void num(const std::string &k, double &v, Range r, const std::string &help) {
     entries.push_back({k, Kind::Double, &v, r, {}, help});
+  }
+  /// A number that may be left out: `unset` (its default) means "not given".
+  void optionalNum(const std::string &k, double &v, double unset, Range r, const std::string &help) {
+    entries.push_back({k, Kind::Double, &v, r, {}, help, true, unset});
   }
   void integer(const std::string &k, int &v, Range r, const std::string &help) {
     entries.push_back({k, Kind::Int, &v, r, {}, help});
@@ -110,8 +116,9 @@ void describeBond(BondConfig &c, Table &t) {
   t.num("radius_ratio", c.radiusRatio, {0, 1, false, true}, "bond radius / smaller particle radius");
   t.num("sigma_b_max", c.sigmaBMax, above(0), "maximum bond strength [Pa]");
   t.num("tau_ratio", c.tauRatio, above(0), "shear strength / normal strength");
-  t.num("salinity", c.salinity, {-1, 100, true, true}, "ice salinity [ppt]; -1 = no brine reduction");
-  t.num("temperature", c.temperature, {-273.15, 0, false, false}, "ice temperature [deg C], below 0");
+  t.optionalNum("salinity", c.salinity, -1.0, {0, 100, true, true},
+                 "ice salinity [ppt]; with temperature: sigma_b = exp(-4.29 sqrt(v_b)) sigma_b_max");
+  t.optionalNum("temperature", c.temperature, -1e9, {-273.15, 0, false, false}, "ice temperature [deg C], below 0");
   t.num("damping_ratio", c.dampingRatio, {-1, 1, true, true}, "bond damping ratio; -1 = that of e_pp");
 }
 
@@ -365,6 +372,7 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
   auto singles = singleTables(c);
   for (const auto &[k, node] : doc) {
     const std::string name(k.str());
+    if (name == "derived") continue; // written by icedem into case.resolved.toml; ignored on input
     if (name == "title") {
       auto sv = node.as_string();
       if (!sv)
@@ -415,70 +423,87 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
 }
 
 namespace {
-toml::table tableOf(const Table &schema) {
-  toml::table t;
-  for (const auto &e : schema.entries) {
-    switch (e.kind) {
-    case Kind::Double:
-      t.insert(e.key, *static_cast<const double *>(e.target));
-      break;
-    case Kind::Int:
-      t.insert(e.key, int64_t(*static_cast<const int *>(e.target)));
-      break;
-    case Kind::String:
-      t.insert(e.key, *static_cast<const std::string *>(e.target));
-      break;
-    case Kind::Vec3: {
-      const auto &v = *static_cast<const Array3 *>(e.target);
-      t.insert(e.key, toml::array{v[0], v[1], v[2]});
-      break;
-    }
-    case Kind::StringList: {
-      toml::array a;
-      for (const auto &s : *static_cast<const std::vector<std::string> *>(e.target))
-        a.push_back(s);
-      t.insert(e.key, a);
-      break;
-    }
-    }
+
+/// Shortest decimal that reads back as the same double, always with a '.' or exponent (TOML float).
+std::string formatDouble(double v) {
+  char buf[40];
+  for (int precision = 6; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
   }
-  return t;
+  std::string out = buf;
+  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
+  return out;
 }
+
+std::string quoted(const std::string &v) {
+  std::string o = "\"";
+  for (char ch : v) {
+    if (ch == '"' || ch == '\\') o += '\\';
+    o += ch;
+  }
+  return o + "\"";
+}
+
+std::string valueText(const Entry &e) {
+  switch (e.kind) {
+  case Kind::Double: return formatDouble(*static_cast<const double *>(e.target));
+  case Kind::Int: return std::to_string(*static_cast<const int *>(e.target));
+  case Kind::String: return quoted(*static_cast<const std::string *>(e.target));
+  case Kind::Vec3: {
+    const auto &v = *static_cast<const Array3 *>(e.target);
+    return "[" + formatDouble(v[0]) + ", " + formatDouble(v[1]) + ", " + formatDouble(v[2]) + "]";
+  }
+  case Kind::StringList: {
+    std::string out = "[";
+    for (const auto &item : *static_cast<const std::vector<std::string> *>(e.target))
+      out += (out.size() > 1 ? ", " : "") + quoted(item);
+    return out + "]";
+  }
+  }
+  return "";
+}
+
+void writeTable(std::ostringstream &s, const std::string &header, const Table &schema) {
+  s << header << "\n";
+  for (const auto &e : schema.entries) {
+    if (e.hasUnset && *static_cast<const double *>(e.target) == e.unset) {
+      s << "# " << e.key << " not given: " << e.help << "\n";
+      continue;
+    }
+    std::string line = e.key + " = " + valueText(e);
+    if (line.size() < 40) line.resize(40, ' ');
+    s << line << " # " << e.help << "\n";
+  }
+  s << "\n";
+}
+
 } // namespace
 
 std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pair<std::string, double>> &derived) {
   CaseConfig c = config;
-  toml::table doc;
-  doc.insert("title", c.title);
-  for (auto &[name, describe] : singleTables(c)) {
-    if (name == "plate" && !c.plate.present)
-      continue;
-    Table schema;
-    describe(schema);
-    doc.insert(name, tableOf(schema));
-  }
-  for (auto [name, count] : {std::pair<std::string, size_t>{"sphere", c.spheres.size()}, {"wall", c.walls.size()}}) {
-    if (count == 0)
-      continue;
-    toml::array arr;
-    for (size_t k = 0; k < count; ++k) {
-      Table schema;
-      if (name == "sphere")
-        describeSphere(c.spheres[k], schema);
-      else
-        describeWall(c.walls[k], schema);
-      arr.push_back(tableOf(schema));
-    }
-    doc.insert(name, arr);
-  }
-  toml::table d;
-  for (const auto &[k, v] : derived)
-    d.insert(k, v);
-  doc.insert("derived", d);
   std::ostringstream s;
   s << "# icedem: fully resolved case (every parameter, defaults included, and derived values)\n"
     << "# source: " << config.path << "\n\n"
-    << doc << "\n";
+    << "title = " << quoted(c.title) << "\n\n";
+  for (auto &[name, describe] : singleTables(c)) {
+    if (name == "plate" && !c.plate.present) continue;
+    Table schema;
+    describe(schema);
+    writeTable(s, "[" + name + "]", schema);
+  }
+  for (auto &sphere : c.spheres) {
+    Table schema;
+    describeSphere(sphere, schema);
+    writeTable(s, "[[sphere]]", schema);
+  }
+  for (auto &wall : c.walls) {
+    Table schema;
+    describeWall(wall, schema);
+    writeTable(s, "[[wall]]", schema);
+  }
+  s << "[derived] # computed by icedem from the values above\n";
+  for (const auto &[k, v] : derived) s << k << " = " << formatDouble(v) << "\n";
   return s.str();
 }
 
