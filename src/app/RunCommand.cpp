@@ -139,7 +139,14 @@ int runMain(const RunOptions &options, const char *argv0) {
     loads << "time_s,step,kinetic_energy_J,max_speed_m_per_s,bonds_intact";
     for (const auto &name : scene.wallNames)
       loads << "," << name << "_Fx_N," << name << "_Fy_N," << name << "_Fz_N";
+    // Every [[sphere]] is probed: they are the last particles of the scene.
+    const int nSpheres = int(config.spheres.size());
+    const int firstSphere = int(scene.particles.size()) - nSpheres;
+    for (int k = 0; k < nSpheres; ++k)
+      for (const char *q : {"x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "Fx_N", "Fy_N", "Fz_N"})
+        loads << ",sphere" << k << "_" << q;
     loads << "\n";
+    std::vector<double> peakSphereForce(nSpheres, 0.0);
     loads.precision(10);
     std::vector<double> peakWallForce(scene.walls.size(), 0.0);
     auto record = [&](const Diagnostics &d) {
@@ -150,6 +157,12 @@ int runMain(const RunOptions &options, const char *argv0) {
         loads << "," << wf[3 * k] << "," << wf[3 * k + 1] << "," << wf[3 * k + 2];
         peakWallForce[k] = std::max(peakWallForce[k], std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] +
                                                                 wf[3 * k + 2] * wf[3 * k + 2]));
+      }
+      for (int k = 0; k < nSpheres; ++k) {
+        const Simulation::ProbeState ps = sim.probe(firstSphere + k);
+        loads << "," << ps.x.x << "," << ps.x.y << "," << ps.x.z << "," << ps.v.x << "," << ps.v.y << "," << ps.v.z
+              << "," << ps.f.x << "," << ps.f.y << "," << ps.f.z;
+        peakSphereForce[k] = std::max(peakSphereForce[k], norm(ps.f));
       }
       loads << "\n";
     };
@@ -196,6 +209,9 @@ int runMain(const RunOptions &options, const char *argv0) {
     JsonObject walls;
     for (size_t k = 0; k < scene.walls.size(); ++k)
       walls.add(scene.wallNames[k] + "_peak_force_N", peakWallForce[k]);
+    JsonObject spheres;
+    for (int k = 0; k < nSpheres; ++k)
+      spheres.add("sphere" + std::to_string(k) + "_peak_contact_force_N", peakSphereForce[k]);
     JsonObject summary;
     summary.add("status", failure.empty() ? "completed" : "unstable")
         .add("message", failure)
@@ -214,6 +230,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         .add("contact_rebuilds", sim.contactRebuilds())
         .add("sorts", sim.sorts())
         .add("walls", walls)
+        .add("spheres", spheres)
         .add("kernel_seconds", kernels);
     std::ofstream(out / "summary.json") << summary.str() << "\n";
     if (!failure.empty()) {

@@ -252,6 +252,28 @@ HostParticles Simulation::hostParticles() const {
   return h;
 }
 
+Simulation::ProbeState Simulation::probe(int wanted) const {
+  auto id = particles_.id;
+  int index = -1;
+  Kokkos::parallel_reduce(
+      "icedem::probe_find", RangePolicy(0, particles_.n),
+      KOKKOS_LAMBDA(const int i, int &found) {
+        if (id(i) == wanted) found = i;
+      },
+      Kokkos::Max<int>(index));
+  ProbeState out;
+  if (index < 0) return out;
+  auto copy = [&](const Vec3View &v) {
+    auto row = Kokkos::subview(v, index, Kokkos::ALL);
+    auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), row);
+    return Vec3{host(0), host(1), host(2)};
+  };
+  out.x = copy(particles_.x);
+  out.v = copy(particles_.v);
+  out.f = copy(particles_.f);
+  return out;
+}
+
 std::vector<std::vector<int>> Simulation::hostContactCandidates() const {
   auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.id);
   auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), contacts_.count);

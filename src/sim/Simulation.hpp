@@ -68,6 +68,12 @@ public:
   long long sorts() const { return sorts_; }
 
   HostParticles hostParticles() const;
+  /// Position, velocity and force (bonds and contacts, without gravity) of the particle with
+  /// global id `id`, copied from the device.
+  struct ProbeState {
+    Vec3 x, v, f;
+  };
+  ProbeState probe(int id) const;
   /// Contact candidates per particle id, as partner ids (for tests).
   std::vector<std::vector<int>> hostContactCandidates() const;
   /// Tangential history of particle id `a` towards id `b` (zero if not a candidate).
