@@ -48,6 +48,7 @@ icedem_host_only(src/config/CaseFile.cpp)
 add_library(icedem_core STATIC
   src/sim/Simulation.cpp
   src/geometry/Builders.cpp
+  src/analysis/ThreePointBending.cpp
   src/app/RunCommand.cpp)
 target_include_directories(icedem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config Eigen3::Eigen)

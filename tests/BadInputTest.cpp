@@ -173,7 +173,8 @@ TEST(ResolvedCase, RunsAndResolvesToItself) {
     std::ifstream in(p);
     std::string line, out;
     while (std::getline(in, line))
-      if (line.rfind("# source:", 0) != 0) out += line + "\n";
+      if (line.rfind("# source:", 0) != 0)
+        out += line + "\n";
     return out;
   };
   const std::string a = body(first / "case.resolved.toml"), b = body(second / "case.resolved.toml");

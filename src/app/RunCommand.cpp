@@ -1,4 +1,5 @@
 // `icedem run` and `icedem info`.
+#include "../analysis/ThreePointBending.hpp"
 #include "../config/CaseConfig.hpp"
 #include "../geometry/Builders.hpp"
 #include "../io/Json.hpp"
@@ -145,6 +146,16 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (int k = 0; k < nSpheres; ++k)
       for (const char *q : {"x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "Fx_N", "Fy_N", "Fz_N"})
         loads << ",sphere" << k << "_" << q;
+    // Three-point bending: the loading roller's displacement and load drive the analysis.
+    const bool bending = config.bending.present;
+    int loader = -1;
+    for (size_t k = 0; k < scene.wallNames.size(); ++k)
+      if (scene.wallNames[k] == "loader")
+        loader = int(k);
+    ThreePointBending bendingTest(config.bending.span, scene.beamExtents.y, scene.beamExtents.z,
+                                  config.bending.stopDrop);
+    if (bending)
+      loads << ",loader_displacement_m";
     loads << "\n";
     std::vector<double> peakSphereForce(nSpheres, 0.0);
     loads.precision(10);
@@ -163,6 +174,11 @@ int runMain(const RunOptions &options, const char *argv0) {
         loads << "," << ps.x.x << "," << ps.x.y << "," << ps.x.z << "," << ps.v.x << "," << ps.v.y << "," << ps.v.z
               << "," << ps.f.x << "," << ps.f.y << "," << ps.f.z;
         peakSphereForce[k] = std::max(peakSphereForce[k], norm(ps.f));
+      }
+      if (bending) {
+        const double displacement = config.bending.speed * sim.time();
+        loads << "," << displacement;
+        bendingTest.add(displacement, wf[3 * loader + 2], sim.bondCountInitial() - sim.intactBonds());
       }
       loads << "\n";
     };
@@ -191,6 +207,8 @@ int runMain(const RunOptions &options, const char *argv0) {
         record(d);
         if (!failure.empty())
           break;
+        if (bending && bendingTest.failed())
+          break; // the beam has failed: the curve is complete
       }
       const double wall = wallSeconds();
       if (progress.due(wall))
@@ -232,6 +250,18 @@ int runMain(const RunOptions &options, const char *argv0) {
         .add("walls", walls)
         .add("spheres", spheres)
         .add("kernel_seconds", kernels);
+    if (bending) {
+      const BendingResult br = bendingTest.result();
+      summary.add("beam_failed", br.failed)
+          .add("peak_force_N", br.peakForce)
+          .add("displacement_at_peak_m", br.displacementAtPeak)
+          .add("flexural_strength_Pa", br.strength)
+          .add("elastic_slope_N_per_m", br.slope)
+          .add("section_width_m", scene.beamExtents.y)
+          .add("section_height_m", scene.beamExtents.z)
+          .add("span_m", config.bending.span)
+          .add("bond_sigma_b_Pa", params.bond.sigmaB);
+    }
     std::ofstream(out / "summary.json") << summary.str() << "\n";
     if (!failure.empty()) {
       std::cerr << "icedem: run stopped: " << failure << "\n"

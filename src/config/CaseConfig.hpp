@@ -58,6 +58,26 @@ struct PlateConfig {
   std::vector<std::string> fixedEdges; ///< of "x-", "x+", "y-", "y+"
 };
 
+/// \brief A box-shaped bonded sample (the bending beam): centres fill [origin, origin + size].
+struct BeamConfig {
+  bool present = false;
+  double length = 0.7, width = 0.07, height = 0.07; ///< along x, y, z [m] (nominal sample size)
+  std::string packing = "cubic";                    ///< "cubic" (simple cubic, face bonds) or "random" (dense random)
+  int seed = 1;                                     ///< random packing seed
+  double bondGapRatio = 0.1;                        ///< random packing: bond pairs whose surface gap <= ratio x D
+  double polydispersity = 0.1;                      ///< random packing: radii uniform in (1 +- p) D / 2
+};
+
+/// \brief Three-point bending (Ji et al. 2015, Section 3): two support rollers under the beam, a
+/// loading roller pushed down at mid-span; the run stops once the beam has failed.
+struct BendingConfig {
+  bool present = false;
+  double span = 0.5;          ///< support distance L0 [m]
+  double rollerRadius = 0.02; ///< [m]
+  double speed = 0.1;         ///< loading-roller speed [m/s]
+  double stopDrop = 0.3;      ///< stop when the load has fallen below this fraction of its peak
+};
+
 struct SphereConfig {
   double radius = 0.05, density = 7850.0;
   Array3 position{0.0, 0.0, 0.0}, velocity{0.0, 0.0, 0.0};
@@ -78,6 +98,8 @@ struct CaseConfig {
   ContactConfig contact;
   BondConfig bond;
   PlateConfig plate;
+  BeamConfig beam;
+  BendingConfig bending;
   std::vector<SphereConfig> spheres;
   std::vector<WallConfig> walls;
 };

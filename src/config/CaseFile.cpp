@@ -117,7 +117,7 @@ void describeBond(BondConfig &c, Table &t) {
   t.num("sigma_b_max", c.sigmaBMax, above(0), "maximum bond strength [Pa]");
   t.num("tau_ratio", c.tauRatio, above(0), "shear strength / normal strength");
   t.optionalNum("salinity", c.salinity, -1.0, {0, 100, true, true},
-                 "ice salinity [ppt]; with temperature: sigma_b = exp(-4.29 sqrt(v_b)) sigma_b_max");
+                "ice salinity [ppt]; with temperature: sigma_b = exp(-4.29 sqrt(v_b)) sigma_b_max");
   t.optionalNum("temperature", c.temperature, -1e9, {-273.15, 0, false, false}, "ice temperature [deg C], below 0");
   t.num("damping_ratio", c.dampingRatio, {-1, 1, true, true}, "bond damping ratio; -1 = that of e_pp");
 }
@@ -130,6 +130,25 @@ void describePlate(PlateConfig &c, Table &t) {
   t.str("packing", c.packing, {"hex", "cubic"}, "in-plane packing");
   t.vec3("origin", c.origin, "lower corner of the particle centres [m]");
   t.strList("fixed_edges", c.fixedEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles are fixed");
+}
+
+void describeBeam(BeamConfig &c, Table &t) {
+  t.name = "beam";
+  t.num("length", c.length, above(0), "sample length along x [m]");
+  t.num("width", c.width, above(0), "sample width b along y [m]");
+  t.num("height", c.height, above(0), "sample height h along z [m]");
+  t.str("packing", c.packing, {"cubic", "random"}, "particle packing");
+  t.integer("seed", c.seed, between(0, 2147483647), "random packing seed");
+  t.num("bond_gap_ratio", c.bondGapRatio, between(0, 1), "random packing: bond surface gaps up to this x D");
+  t.num("polydispersity", c.polydispersity, {0, 0.5, true, false}, "random packing: radius spread (1 +- p) D/2");
+}
+
+void describeBending(BendingConfig &c, Table &t) {
+  t.name = "bending";
+  t.num("span", c.span, above(0), "support distance L0 [m]");
+  t.num("roller_radius", c.rollerRadius, above(0), "roller radius [m]");
+  t.num("speed", c.speed, above(0), "loading-roller speed [m/s]");
+  t.num("stop_drop", c.stopDrop, {0, 1, false, false}, "stop once the load falls below this fraction of its peak");
 }
 
 void describeSphere(SphereConfig &c, Table &t) {
@@ -284,7 +303,9 @@ std::vector<std::pair<std::string, Describer>> singleTables(CaseConfig &c) {
           {"ice", [&](Table &t) { describeIce(c.ice, t); }},
           {"contact", [&](Table &t) { describeContact(c.contact, t); }},
           {"bond", [&](Table &t) { describeBond(c.bond, t); }},
-          {"plate", [&](Table &t) { describePlate(c.plate, t); }}};
+          {"plate", [&](Table &t) { describePlate(c.plate, t); }},
+          {"beam", [&](Table &t) { describeBeam(c.beam, t); }},
+          {"bending", [&](Table &t) { describeBending(c.bending, t); }}};
 }
 
 /// Sets `key=value` (dotted key, numeric parts index arrays) in the document.
@@ -339,8 +360,15 @@ void checkCrossFields(const CaseConfig &c) {
   const bool hasS = c.bond.salinity >= 0, hasT = c.bond.temperature > -1e8;
   if (hasS != hasT)
     throw ConfigError(f + ": [bond] salinity and temperature go together; give both or neither");
-  if (!c.plate.present && c.spheres.empty())
-    throw ConfigError(f + ": the case has no particles: give a [plate] or at least one [[sphere]]");
+  if (!c.plate.present && !c.beam.present && c.spheres.empty())
+    throw ConfigError(f + ": the case has no particles: give a [plate], a [beam] or at least one [[sphere]]");
+  if (c.bending.present) {
+    if (!c.beam.present)
+      throw ConfigError(f + ": [bending] needs a [beam] to bend");
+    if (!(c.bending.span < c.beam.length))
+      throw ConfigError(f + ": bending.span = " + std::to_string(c.bending.span) +
+                        " must be shorter than beam.length = " + std::to_string(c.beam.length));
+  }
   for (const auto &w : c.walls) {
     const double a2 = w.axis[0] * w.axis[0] + w.axis[1] * w.axis[1] + w.axis[2] * w.axis[2];
     if (!(a2 > 0))
@@ -372,7 +400,8 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
   auto singles = singleTables(c);
   for (const auto &[k, node] : doc) {
     const std::string name(k.str());
-    if (name == "derived") continue; // written by icedem into case.resolved.toml; ignored on input
+    if (name == "derived")
+      continue; // written by icedem into case.resolved.toml; ignored on input
     if (name == "title") {
       auto sv = node.as_string();
       if (!sv)
@@ -392,6 +421,10 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
       parseTable(schema, *tbl, path, name + ".");
       if (name == "plate")
         c.plate.present = true;
+      if (name == "beam")
+        c.beam.present = true;
+      if (name == "bending")
+        c.bending.present = true;
       done = true;
     }
     if (done)
@@ -416,7 +449,8 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
       continue;
     }
     fail(node, path, name,
-         "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, [[sphere]], [[wall]]");
+         "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, beam, bending, [[sphere]], "
+         "[[wall]]");
   }
   checkCrossFields(c);
   return c;
@@ -429,17 +463,20 @@ std::string formatDouble(double v) {
   char buf[40];
   for (int precision = 6; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
+    if (std::strtod(buf, nullptr) == v)
+      break;
   }
   std::string out = buf;
-  if (out.find_first_of(".eEn") == std::string::npos) out += ".0";
+  if (out.find_first_of(".eEn") == std::string::npos)
+    out += ".0";
   return out;
 }
 
 std::string quoted(const std::string &v) {
   std::string o = "\"";
   for (char ch : v) {
-    if (ch == '"' || ch == '\\') o += '\\';
+    if (ch == '"' || ch == '\\')
+      o += '\\';
     o += ch;
   }
   return o + "\"";
@@ -447,9 +484,12 @@ std::string quoted(const std::string &v) {
 
 std::string valueText(const Entry &e) {
   switch (e.kind) {
-  case Kind::Double: return formatDouble(*static_cast<const double *>(e.target));
-  case Kind::Int: return std::to_string(*static_cast<const int *>(e.target));
-  case Kind::String: return quoted(*static_cast<const std::string *>(e.target));
+  case Kind::Double:
+    return formatDouble(*static_cast<const double *>(e.target));
+  case Kind::Int:
+    return std::to_string(*static_cast<const int *>(e.target));
+  case Kind::String:
+    return quoted(*static_cast<const std::string *>(e.target));
   case Kind::Vec3: {
     const auto &v = *static_cast<const Array3 *>(e.target);
     return "[" + formatDouble(v[0]) + ", " + formatDouble(v[1]) + ", " + formatDouble(v[2]) + "]";
@@ -472,7 +512,8 @@ void writeTable(std::ostringstream &s, const std::string &header, const Table &s
       continue;
     }
     std::string line = e.key + " = " + valueText(e);
-    if (line.size() < 40) line.resize(40, ' ');
+    if (line.size() < 40)
+      line.resize(40, ' ');
     s << line << " # " << e.help << "\n";
   }
   s << "\n";
@@ -487,7 +528,9 @@ std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pa
     << "# source: " << config.path << "\n\n"
     << "title = " << quoted(c.title) << "\n\n";
   for (auto &[name, describe] : singleTables(c)) {
-    if (name == "plate" && !c.plate.present) continue;
+    if ((name == "plate" && !c.plate.present) || (name == "beam" && !c.beam.present) ||
+        (name == "bending" && !c.bending.present))
+      continue;
     Table schema;
     describe(schema);
     writeTable(s, "[" + name + "]", schema);
@@ -503,7 +546,8 @@ std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pa
     writeTable(s, "[[wall]]", schema);
   }
   s << "[derived] # computed by icedem from the values above\n";
-  for (const auto &[k, v] : derived) s << k << " = " << formatDouble(v) << "\n";
+  for (const auto &[k, v] : derived)
+    s << k << " = " << formatDouble(v) << "\n";
   return s.str();
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <sstream>
 #include <unordered_map>
 
@@ -13,48 +14,187 @@ namespace {
 Vec3 vec(const Array3 &a) { return {a[0], a[1], a[2]}; }
 } // namespace
 
-void bondNeighbours(Scene &scene, int first, double maxDistance) {
-  const int end = int(scene.particles.size());
-  const double inv = 1.0 / maxDistance;
-  auto key = [&](long long ix, long long iy, long long iz) {
-    return (ix * 73856093LL) ^ (iy * 19349663LL) ^ (iz * 83492791LL);
-  };
-  std::unordered_multimap<long long, int> hash;
-  hash.reserve(size_t(end - first));
-  auto cellOf = [&](const Vec3 &x, long long c[3]) {
-    c[0] = (long long)std::floor(x.x * inv);
-    c[1] = (long long)std::floor(x.y * inv);
-    c[2] = (long long)std::floor(x.z * inv);
-  };
-  for (int i = first; i < end; ++i) {
-    long long c[3];
-    cellOf(scene.particles[i].x, c);
-    hash.emplace(key(c[0], c[1], c[2]), i);
-  }
-  const double d2max = maxDistance * maxDistance;
-  for (int i = first; i < end; ++i) {
-    long long c[3];
-    cellOf(scene.particles[i].x, c);
+namespace {
+
+/// Spatial hash of particle indices in cells of size `cell` (host-side builders only).
+class SpatialHash {
+public:
+  SpatialHash(double cell) : inv_(1.0 / cell) {}
+  void insert(const Vec3 &x, int i) { map_.emplace(key(x, 0, 0, 0), i); }
+  template <class F> void forNeighbours(const Vec3 &x, F &&f) const {
     for (int dz = -1; dz <= 1; ++dz)
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
-          auto range = hash.equal_range(key(c[0] + dx, c[1] + dy, c[2] + dz));
-          for (auto it = range.first; it != range.second; ++it) {
-            const int j = it->second;
-            if (j <= i)
-              continue;
-            const Vec3 d = scene.particles[j].x - scene.particles[i].x;
-            if (dot(d, d) <= d2max)
-              scene.bonds.push_back({i, j});
-          }
+          auto range = map_.equal_range(key(x, dx, dy, dz));
+          for (auto it = range.first; it != range.second; ++it)
+            f(it->second);
         }
   }
-  // Distinct cells can share a hash key: drop duplicates.
-  std::sort(scene.bonds.begin(), scene.bonds.end(),
-            [](const SceneBond &a, const SceneBond &b) { return a.i != b.i ? a.i < b.i : a.j < b.j; });
-  scene.bonds.erase(std::unique(scene.bonds.begin(), scene.bonds.end(),
-                                [](const SceneBond &a, const SceneBond &b) { return a.i == b.i && a.j == b.j; }),
-                    scene.bonds.end());
+
+private:
+  long long key(const Vec3 &x, int dx, int dy, int dz) const {
+    const long long ix = (long long)std::floor(x.x * inv_) + dx, iy = (long long)std::floor(x.y * inv_) + dy,
+                    iz = (long long)std::floor(x.z * inv_) + dz;
+    return ((ix & 0x1FFFFF) << 42) | ((iy & 0x1FFFFF) << 21) | (iz & 0x1FFFFF);
+  }
+  double inv_;
+  std::unordered_multimap<long long, int> map_;
+};
+
+/// Bonds the pairs i < j of [first, end) for which `close(i, j)` holds, among hash neighbours.
+template <class Close> void bondPairs(Scene &scene, int first, double cell, Close &&close) {
+  const int end = int(scene.particles.size());
+  SpatialHash hash(cell);
+  for (int i = first; i < end; ++i)
+    hash.insert(scene.particles[i].x, i);
+  for (int i = first; i < end; ++i)
+    hash.forNeighbours(scene.particles[i].x, [&](int j) {
+      if (j > i && close(i, j))
+        scene.bonds.push_back({i, j});
+    });
+}
+
+} // namespace
+
+void bondNeighbours(Scene &scene, int first, double maxDistance) {
+  const double d2max = maxDistance * maxDistance;
+  bondPairs(scene, first, maxDistance, [&](int i, int j) {
+    const Vec3 d = scene.particles[j].x - scene.particles[i].x;
+    return dot(d, d) <= d2max;
+  });
+}
+
+void bondByGap(Scene &scene, int first, double maxGap) {
+  double rMax = 0.0;
+  for (size_t i = first; i < scene.particles.size(); ++i)
+    rMax = std::max(rMax, scene.particles[i].radius);
+  bondPairs(scene, first, 2.0 * rMax + maxGap, [&](int i, int j) {
+    const auto &a = scene.particles[i], &b = scene.particles[j];
+    return norm(b.x - a.x) - a.radius - b.radius <= maxGap;
+  });
+}
+
+namespace {
+
+/// Dense random packing of spheres in the box [0, size]: random centres, radii grown from 70% to
+/// full size while overlaps with neighbours and the box faces are relaxed (each overlapping pair
+/// pushed apart by half its overlap per sweep), then relaxed until the largest overlap is below
+/// 0.2% of the mean diameter.
+std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly, double targetFraction, unsigned seed,
+                                         double density) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double meanVolume = M_PI / 6.0 * D * D * D * (1.0 + poly * poly); // E[(1+pU)^3] ~ 1 + p^2
+  const int n = int(std::round(targetFraction * size.x * size.y * size.z / meanVolume));
+  std::vector<SceneParticle> ps(n);
+  std::vector<double> radius(n);
+  for (int i = 0; i < n; ++i) {
+    radius[i] = 0.5 * D * (1.0 + poly * (2.0 * u(rng) - 1.0));
+    ps[i].x = {u(rng) * size.x, u(rng) * size.y, u(rng) * size.z};
+    ps[i].density = density;
+  }
+  const double tolerance = 2e-3 * D;
+  const int growSweeps = 400, maxSweeps = 6000;
+  std::vector<Vec3> push(n);
+  for (int sweep = 0; sweep < maxSweeps; ++sweep) {
+    const double scale = sweep < growSweeps ? 0.7 + 0.3 * double(sweep) / growSweeps : 1.0;
+    SpatialHash hash(1.2 * D * (1.0 + poly));
+    for (int i = 0; i < n; ++i)
+      hash.insert(ps[i].x, i);
+    std::fill(push.begin(), push.end(), Vec3{});
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double ri = scale * radius[i];
+      hash.forNeighbours(ps[i].x, [&](int j) {
+        if (j == i)
+          return;
+        const Vec3 d = ps[i].x - ps[j].x;
+        const double dist = norm(d), overlap = ri + scale * radius[j] - dist;
+        if (overlap <= 0.0 || dist <= 0.0)
+          return;
+        worst = std::max(worst, overlap);
+        push[i] += (0.5 * overlap / dist) * d;
+      });
+      // Box faces: the sphere stays inside.
+      const double lo[3] = {ps[i].x.x - ri, ps[i].x.y - ri, ps[i].x.z - ri};
+      const double hi[3] = {ps[i].x.x + ri - size.x, ps[i].x.y + ri - size.y, ps[i].x.z + ri - size.z};
+      double *pc[3] = {&push[i].x, &push[i].y, &push[i].z};
+      for (int k = 0; k < 3; ++k) {
+        if (lo[k] < 0.0) {
+          *pc[k] -= lo[k];
+          worst = std::max(worst, -lo[k]);
+        }
+        if (hi[k] > 0.0) {
+          *pc[k] -= hi[k];
+          worst = std::max(worst, hi[k]);
+        }
+      }
+    }
+    for (int i = 0; i < n; ++i)
+      ps[i].x += push[i];
+    if (sweep >= growSweeps && worst < tolerance)
+      break;
+  }
+  for (int i = 0; i < n; ++i)
+    ps[i].radius = radius[i];
+  return ps;
+}
+
+} // namespace
+
+Vec3 addBeam(Scene &scene, const BeamConfig &beam, double D, double density) {
+  const int first = int(scene.particles.size());
+  if (beam.packing == "cubic") {
+    const int nx = std::max(1, int(std::lround(beam.length / D)));
+    const int ny = std::max(1, int(std::lround(beam.width / D)));
+    const int nz = std::max(1, int(std::lround(beam.height / D)));
+    for (int k = 0; k < nz; ++k)
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          SceneParticle p;
+          p.x = {(i + 0.5) * D, (j + 0.5) * D, (k + 0.5) * D};
+          p.radius = 0.5 * D;
+          p.density = density;
+          scene.particles.push_back(p);
+        }
+    bondNeighbours(scene, first, D * (1.0 + 1e-6));
+    return {nx * D, ny * D, nz * D};
+  }
+  const Vec3 size{beam.length, beam.width, beam.height};
+  for (const auto &p : randomPacking(size, D, beam.polydispersity, 0.6, unsigned(beam.seed), density))
+    scene.particles.push_back(p);
+  bondByGap(scene, first, beam.bondGapRatio * D);
+  return size;
+}
+
+void addBendingRollers(Scene &scene, const BendingConfig &bending, const Vec3 &beam) {
+  const double R = bending.rollerRadius, xc = 0.5 * beam.x, yc = 0.5 * beam.y;
+  // Each roller just touches the beam: the highest support position (lowest loader position)
+  // that overlaps no particle, whether the roller sits on a column or between two.
+  auto touching = [&](double x, bool below) {
+    double z = below ? 1e300 : -1e300;
+    for (const auto &p : scene.particles) {
+      const double reach = p.radius + R, dx = p.x.x - x;
+      if (std::fabs(dx) >= reach)
+        continue;
+      const double dz = std::sqrt(reach * reach - dx * dx);
+      z = below ? std::min(z, p.x.z - dz) : std::max(z, p.x.z + dz);
+    }
+    return z;
+  };
+  auto roller = [&](const char *name, double x, double z, double vz) {
+    Wall w;
+    w.type = WallType::Cylinder;
+    w.point = {x, yc, z};
+    w.axis = {0, 1, 0};
+    w.radius = R;
+    w.velocity = {0, 0, vz};
+    scene.walls.push_back(w);
+    scene.wallNames.push_back(name);
+  };
+  roller("support_left", xc - 0.5 * bending.span, touching(xc - 0.5 * bending.span, true), 0.0);
+  roller("support_right", xc + 0.5 * bending.span, touching(xc + 0.5 * bending.span, true), 0.0);
+  roller("loader", xc, touching(xc, false), -bending.speed);
 }
 
 int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
@@ -90,6 +230,11 @@ Scene buildScene(const CaseConfig &config) {
   Scene scene;
   if (config.plate.present)
     addPlate(scene, config.plate, config.ice.diameter, config.ice.density);
+  if (config.beam.present) {
+    scene.beamExtents = addBeam(scene, config.beam, config.ice.diameter, config.ice.density);
+    if (config.bending.present)
+      addBendingRollers(scene, config.bending, scene.beamExtents);
+  }
   for (const auto &s : config.spheres) {
     SceneParticle p;
     p.x = vec(s.position);

@@ -11,9 +11,25 @@ namespace icedem {
 /// particles whose centres are D apart (within 1e-6 D) is bonded. Returns the first index.
 int addPlate(Scene &scene, const PlateConfig &plate, double diameter, double density);
 
+/// \brief Adds a bonded box-shaped sample (the bending beam) with its lower corner at the origin:
+/// "cubic": round(size / D) particles per axis on a simple cubic lattice, face neighbours bonded,
+/// so the modelled section is a multiple of D; "random": a dense random packing of the nominal box
+/// (radii (1 +- p) D/2, grown and relaxed until overlaps are below 0.2% of D), pairs bonded whose
+/// surface gap is at most bond_gap_ratio x D. Returns the modelled extents (x, y, z).
+Vec3 addBeam(Scene &scene, const BeamConfig &beam, double diameter, double density);
+
+/// \brief Adds the rollers of three-point bending under and over a beam of extents `beam`
+/// (lower corner at the origin): supports at x = L/2 -+ span/2 under it, the loading roller at
+/// mid-span above it moving down; walls "support_left", "support_right", "loader" (axes along y).
+void addBendingRollers(Scene &scene, const BendingConfig &bending, const Vec3 &beam);
+
 /// \brief Bonds every pair of particles in [first, end) whose centre distance is within
 /// `maxDistance` (a spatial hash; used by the lattice builders).
 void bondNeighbours(Scene &scene, int first, double maxDistance);
+
+/// \brief Bonds every pair in [first, end) whose surface gap is at most `maxGap` (overlaps
+/// included); a spatial hash with cells of the largest contact range.
+void bondByGap(Scene &scene, int first, double maxGap);
 
 /// \brief The scene of a case: plate, spheres and walls.
 Scene buildScene(const CaseConfig &config);

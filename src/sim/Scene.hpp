@@ -24,6 +24,7 @@ struct Scene {
   std::vector<SceneBond> bonds;
   std::vector<Wall> walls;
   std::vector<std::string> wallNames;
+  Vec3 beamExtents; ///< modelled extents of a [beam] sample (zero without one)
 };
 
 /// \brief Laws and numerical settings of a run.

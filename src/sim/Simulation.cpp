@@ -258,11 +258,13 @@ Simulation::ProbeState Simulation::probe(int wanted) const {
   Kokkos::parallel_reduce(
       "icedem::probe_find", RangePolicy(0, particles_.n),
       KOKKOS_LAMBDA(const int i, int &found) {
-        if (id(i) == wanted) found = i;
+        if (id(i) == wanted)
+          found = i;
       },
       Kokkos::Max<int>(index));
   ProbeState out;
-  if (index < 0) return out;
+  if (index < 0)
+    return out;
   auto copy = [&](const Vec3View &v) {
     auto row = Kokkos::subview(v, index, Kokkos::ALL);
     auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), row);
