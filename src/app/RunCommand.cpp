@@ -3,6 +3,7 @@
 #include "../config/CaseConfig.hpp"
 #include "../geometry/Builders.hpp"
 #include "../io/Json.hpp"
+#include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
 #include "Commands.hpp"
 
@@ -260,7 +261,13 @@ int runMain(const RunOptions &options, const char *argv0) {
           .add("section_width_m", scene.beamExtents.y)
           .add("section_height_m", scene.beamExtents.z)
           .add("span_m", config.bending.span)
-          .add("bond_sigma_b_Pa", params.bond.sigmaB);
+          .add("bond_sigma_b_Pa", params.bond.sigmaB)
+          .add("diameter_m", config.ice.diameter)
+          .add("packing", config.beam.packing);
+      if (config.bond.salinity >= 0)
+        summary.add("salinity_ppt", config.bond.salinity)
+            .add("temperature_C", config.bond.temperature)
+            .add("brine_volume", brineVolumeFraction(config.bond.salinity, config.bond.temperature));
     }
     std::ofstream(out / "summary.json") << summary.str() << "\n";
     if (!failure.empty()) {
