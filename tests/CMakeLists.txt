@@ -9,7 +9,8 @@ add_executable(icedem_tests
   NeighborTest.cpp
   ConservationTest.cpp
   DeterminismTest.cpp
-  BadInputTest.cpp)
+  BadInputTest.cpp
+  BendingTest.cpp)
 target_link_libraries(icedem_tests PRIVATE icedem_core GTest::gtest)
 target_compile_definitions(icedem_tests PRIVATE
   ICEDEM_BINARY="$<TARGET_FILE:icedem>"
