@@ -253,26 +253,24 @@ HostParticles Simulation::hostParticles() const {
 }
 
 Simulation::ProbeState Simulation::probe(int wanted) const {
-  auto id = particles_.id;
-  int index = -1;
-  Kokkos::parallel_reduce(
-      "icedem::probe_find", RangePolicy(0, particles_.n),
-      KOKKOS_LAMBDA(const int i, int &found) {
-        if (id(i) == wanted)
-          found = i;
-      },
-      Kokkos::Max<int>(index));
+  // One kernel gathers the 9 numbers of that particle (found by id) into a small device array.
+  Kokkos::View<double[9], MemSpace> packed("icedem::probe");
+  const ParticleState ps = particles_;
+  Kokkos::parallel_for(
+      "icedem::probe", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+        if (ps.id(i) != wanted)
+          return;
+        for (int d = 0; d < 3; ++d) {
+          packed(d) = ps.x(i, d);
+          packed(3 + d) = ps.v(i, d);
+          packed(6 + d) = ps.f(i, d);
+        }
+      });
+  auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), packed);
   ProbeState out;
-  if (index < 0)
-    return out;
-  auto copy = [&](const Vec3View &v) {
-    auto row = Kokkos::subview(v, index, Kokkos::ALL);
-    auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), row);
-    return Vec3{host(0), host(1), host(2)};
-  };
-  out.x = copy(particles_.x);
-  out.v = copy(particles_.v);
-  out.f = copy(particles_.f);
+  out.x = {host(0), host(1), host(2)};
+  out.v = {host(3), host(4), host(5)};
+  out.f = {host(6), host(7), host(8)};
   return out;
 }
 
