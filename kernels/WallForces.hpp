@@ -7,6 +7,16 @@
 
 namespace icedem {
 
+/// \brief Most walls of a case.
+constexpr int kMaxWalls = 8;
+
+/// \brief Where every wall is now: its displacement from its reference point, and its velocity
+/// (kinematic walls: velocity x time; a structure: its dynamic state). Passed by value.
+struct WallMotion {
+  Vec3 offset[kMaxWalls];
+  Vec3 velocity[kMaxWalls];
+};
+
 /// \brief Functor of the wall kernel; the reduced value is 3 doubles per wall (force on it).
 struct WallForceKernel {
   using value_type = double[];
@@ -15,7 +25,8 @@ struct WallForceKernel {
   ContactState cs;
   WallView walls;
   ContactLaw law;
-  double dt, time;
+  WallMotion motion;
+  double dt;
   int nWalls;
 
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
@@ -33,13 +44,13 @@ struct WallForceKernel {
     const double r = ps.radius(i);
     for (int k = 0; k < nWalls; ++k) {
       const Wall w = walls(k);
-      const WallContact c = wallContact(w, w.point + time * w.velocity, x, r);
+      const WallContact c = wallContact(w, w.point + motion.offset[k], x, r);
       if (c.overlap <= 0.0) {
         store3(cs.wallHistory, i, k, Vec3{});
         continue;
       }
       // Operand a is the particle, b the wall (infinite mass, no spin).
-      const Vec3 vRel = w.velocity - (load3(ps.v, i) + cross(load3(ps.w, i), c.lever * c.normal));
+      const Vec3 vRel = motion.velocity[k] - (load3(ps.v, i) + cross(load3(ps.w, i), c.lever * c.normal));
       const ContactForce cf = evaluateContact(law, law.normalStiffness(r, 0.0), ps.mass(i), c.normal, c.overlap, vRel,
                                               load3(cs.wallHistory, i, k), dt, c.lever, 0.0);
       store3(cs.wallHistory, i, k, cf.history);
@@ -56,10 +67,10 @@ struct WallForceKernel {
 
 /// \brief Runs the wall kernel; `reaction` receives 3 doubles per wall.
 inline void computeWallForces(const ParticleState &ps, const ContactState &cs, const WallView &walls, int nWalls,
-                              const ContactLaw &law, double dt, double time, double *reaction) {
+                              const ContactLaw &law, const WallMotion &motion, double dt, double *reaction) {
   if (nWalls == 0)
     return;
-  WallForceKernel k{(unsigned)(3 * nWalls), ps, cs, walls, law, dt, time, nWalls};
+  WallForceKernel k{(unsigned)(3 * nWalls), ps, cs, walls, law, motion, dt, nWalls};
   Kokkos::parallel_reduce("icedem::walls", RangePolicy(0, ps.n), k, reaction);
 }
 

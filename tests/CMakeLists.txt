@@ -10,7 +10,11 @@ add_executable(icedem_tests
   ConservationTest.cpp
   DeterminismTest.cpp
   BadInputTest.cpp
-  BendingTest.cpp)
+  BendingTest.cpp
+  StructureTest.cpp
+  WaterTest.cpp
+  HsvaTest.cpp
+  LoadAnalysisTest.cpp)
 target_link_libraries(icedem_tests PRIVATE icedem_core GTest::gtest)
 target_compile_definitions(icedem_tests PRIVATE
   ICEDEM_BINARY="$<TARGET_FILE:icedem>"

@@ -11,8 +11,14 @@ rm -rf "$dest"
 mkdir -p "$dest/lib"
 cp "$repo/build-cuda/icedem" "$repo/build-cuda/tests/icedem_tests" "$dest/"
 cp -r "$repo/cases" "$dest/cases"
-# The CUDA runtime the binaries were linked against (libcudart.so.N).
-for lib in $(ldd "$repo/build-cuda/icedem" | awk '/libcudart/ {print $3}'); do cp -L "$lib" "$dest/lib/"; done
+# Every shared library the binaries need beyond the C/C++ runtime (the CUDA runtime, HDF5's
+# compression and transfer libraries), so the node needs nothing but its GPU driver.
+for lib in $(ldd "$repo/build-cuda/icedem" "$repo/build-cuda/tests/icedem_tests" | awk '/=> \// {print $3}' | sort -u); do
+  case $(basename "$lib") in
+  libc.so* | libm.so* | libdl.so* | libpthread.so* | librt.so* | libstdc++.so* | libgcc_s.so* | ld-linux*) ;;
+  *) cp -L "$lib" "$dest/lib/" ;;
+  esac
+done
 cat >"$dest/run-tests.sh" <<'EOS'
 #!/usr/bin/env bash
 # Runs the icedem test suite on this node's GPU from the bundle folder.

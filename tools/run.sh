@@ -5,7 +5,7 @@
 #   tools/run.sh cases/other.toml -o out --set run.end_time=0.02
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-default_case=$repo/cases/plate_impact.toml
+default_case=$repo/cases/hsva/cone_short.toml
 "$repo/tools/build.sh" >&2
 has_case=0
 for arg in "$@"; do

@@ -19,6 +19,8 @@ struct RunOptions {
 
 /// \brief Initializes Kokkos (threads as given), runs `icedem run`, finalizes.
 int runMain(const RunOptions &options, const char *argv0);
+/// \brief `icedem analyze loads.h5`: the load statistics of a finished run, as JSON on stdout.
+int analyzeMain(const std::string &path);
 /// \brief Initializes Kokkos and prints its version, backend, threads and device.
 int infoMain(int threads, const char *argv0);
 

@@ -1,8 +1,11 @@
 // `icedem run` and `icedem info`.
+#include "../analysis/LoadAnalysis.hpp"
 #include "../analysis/ThreePointBending.hpp"
 #include "../config/CaseConfig.hpp"
 #include "../geometry/Builders.hpp"
 #include "../io/Json.hpp"
+#include "../io/LoadsFile.hpp"
+#include "../structure/StructureModel.hpp"
 #include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
 #include "Commands.hpp"
@@ -81,6 +84,19 @@ private:
   bool quiet_, tty_, printed_ = false;
 };
 
+/// The load statistics of one direction (suffix "" for x, "_z" for z) into a summary.
+void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::string &suffix) {
+  summary.add("F0_N" + suffix, s.F0)
+      .add("Fb_N" + suffix, s.Fb)
+      .add("Fc_N" + suffix, s.Fc)
+      .add("mean_N" + suffix, s.mean)
+      .add("std_N" + suffix, s.std)
+      .add("frequency_Hz" + suffix, s.frequencySpectrum)
+      .add("frequency_peaks_Hz" + suffix, s.frequencyPeaks)
+      .add("breaking_peaks" + suffix, s.breakingPeaks)
+      .add("load_sign" + suffix, s.sign);
+}
+
 } // namespace
 
 int runMain(const RunOptions &options, const char *argv0) {
@@ -137,51 +153,92 @@ int runMain(const RunOptions &options, const char *argv0) {
     }
 
     Simulation sim(params, scene);
-    std::ofstream loads(out / "loads.csv");
-    loads << "time_s,step,kinetic_energy_J,max_speed_m_per_s,bonds_intact";
+
+    // Structure on its spring-damper, towed or on fixed ground.
+    int structureWall = -1, loader = -1;
+    for (size_t k = 0; k < scene.wallNames.size(); ++k) {
+      if (scene.wallNames[k] == "structure")
+        structureWall = int(k);
+      if (scene.wallNames[k] == "loader")
+        loader = int(k);
+    }
+    const StructureConfig &sc = config.structure;
+    const Vec3 towing = sc.motion == "towed" ? Vec3{sc.velocity[0], sc.velocity[1], sc.velocity[2]} : Vec3{};
+    StructureModel structure = StructureModel::singleMass(sc.mass, sc.dampingRatio, sc.stiffness, params.dt);
+    auto moveStructure = [&] {
+      const Eigen::Vector3d u = structure.displacement(), du = structure.velocity();
+      sim.setWallMotion(structureWall, sim.time() * towing + Vec3{u[0], u[1], u[2]},
+                        towing + Vec3{du[0], du[1], du[2]});
+    };
+    if (structureWall >= 0)
+      moveStructure();
+
+    // Columns of every record, shared by loads.csv and loads.h5.
+    std::vector<LoadColumn> columns = {
+        {"time_s", "s"}, {"step", "1"}, {"kinetic_energy_J", "J"}, {"max_speed_m_per_s", "m/s"}, {"bonds_intact", "1"}};
     for (const auto &name : scene.wallNames)
-      loads << "," << name << "_Fx_N," << name << "_Fy_N," << name << "_Fz_N";
+      for (const char *c : {"_Fx_N", "_Fy_N", "_Fz_N"})
+        columns.push_back({name + c, "N"});
+    if (structureWall >= 0)
+      for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
+        columns.push_back({std::string("structure_") + q +
+                               (q[0] == 'u'   ? "_m"
+                                : q[0] == 'v' ? "_m_per_s"
+                                              : "_m_per_s2"),
+                           q[0] == 'u'   ? "m"
+                           : q[0] == 'v' ? "m/s"
+                                         : "m/s^2"});
     // Every [[sphere]] is probed: they are the last particles of the scene.
     const int nSpheres = int(config.spheres.size());
     const int firstSphere = int(scene.particles.size()) - nSpheres;
     for (int k = 0; k < nSpheres; ++k)
       for (const char *q : {"x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "Fx_N", "Fy_N", "Fz_N"})
-        loads << ",sphere" << k << "_" << q;
-    // Three-point bending: the loading roller's displacement and load drive the analysis.
+        columns.push_back({"sphere" + std::to_string(k) + "_" + q, q[0] == 'F' ? "N" : q[0] == 'v' ? "m/s" : "m"});
     const bool bending = config.bending.present;
-    int loader = -1;
-    for (size_t k = 0; k < scene.wallNames.size(); ++k)
-      if (scene.wallNames[k] == "loader")
-        loader = int(k);
+    if (bending)
+      columns.push_back({"loader_displacement_m", "m"});
+
+    std::ofstream loads(out / "loads.csv");
+    for (size_t c = 0; c < columns.size(); ++c)
+      loads << (c ? "," : "") << columns[c].name;
+    loads << "\n";
+    loads.precision(10);
+    LoadsFile loadsH5((out / "loads.h5").string(), columns);
+
     ThreePointBending bendingTest(config.bending.span, scene.beamExtents.y, scene.beamExtents.z,
                                   config.bending.stopDrop);
-    if (bending)
-      loads << ",loader_displacement_m";
-    loads << "\n";
-    std::vector<double> peakSphereForce(nSpheres, 0.0);
-    loads.precision(10);
-    std::vector<double> peakWallForce(scene.walls.size(), 0.0);
+    std::vector<double> peakWallForce(scene.walls.size(), 0.0), peakSphereForce(nSpheres, 0.0);
+    std::vector<double> seriesT, seriesFx, seriesFz; // structure load history for the analysis
     auto record = [&](const Diagnostics &d) {
-      loads << sim.time() << "," << sim.steps() << "," << d.kineticTranslation + d.kineticRotation << "," << d.maxSpeed
-            << "," << sim.intactBonds();
+      std::vector<double> row = {sim.time(), double(sim.steps()), d.kineticTranslation + d.kineticRotation, d.maxSpeed,
+                                 double(sim.intactBonds())};
       const auto &wf = sim.wallForces();
       for (size_t k = 0; k < scene.walls.size(); ++k) {
-        loads << "," << wf[3 * k] << "," << wf[3 * k + 1] << "," << wf[3 * k + 2];
+        row.insert(row.end(), {wf[3 * k], wf[3 * k + 1], wf[3 * k + 2]});
         peakWallForce[k] = std::max(peakWallForce[k], std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] +
                                                                 wf[3 * k + 2] * wf[3 * k + 2]));
       }
+      if (structureWall >= 0) {
+        const Eigen::Vector3d u = structure.displacement(), v = structure.velocity(), a = structure.acceleration();
+        row.insert(row.end(), {u[0], u[1], v[0], v[1], a[0], a[1]});
+        seriesT.push_back(sim.time());
+        seriesFx.push_back(wf[3 * structureWall]);
+        seriesFz.push_back(wf[3 * structureWall + 2]);
+      }
       for (int k = 0; k < nSpheres; ++k) {
         const Simulation::ProbeState ps = sim.probe(firstSphere + k);
-        loads << "," << ps.x.x << "," << ps.x.y << "," << ps.x.z << "," << ps.v.x << "," << ps.v.y << "," << ps.v.z
-              << "," << ps.f.x << "," << ps.f.y << "," << ps.f.z;
+        row.insert(row.end(), {ps.x.x, ps.x.y, ps.x.z, ps.v.x, ps.v.y, ps.v.z, ps.f.x, ps.f.y, ps.f.z});
         peakSphereForce[k] = std::max(peakSphereForce[k], norm(ps.f));
       }
       if (bending) {
         const double displacement = config.bending.speed * sim.time();
-        loads << "," << displacement;
+        row.push_back(displacement);
         bendingTest.add(displacement, wf[3 * loader + 2], sim.bondCountInitial() - sim.intactBonds());
       }
+      for (size_t c = 0; c < row.size(); ++c)
+        loads << (c ? "," : "") << row[c];
       loads << "\n";
+      loadsH5.append(row);
     };
 
     std::string failure;
@@ -191,6 +248,11 @@ int runMain(const RunOptions &options, const char *argv0) {
     record(sim.diagnostics());
     while (sim.steps() < totalSteps) {
       sim.step();
+      if (structureWall >= 0) {
+        const auto &wf = sim.wallForces();
+        structure.step(Eigen::Vector3d(wf[3 * structureWall], wf[3 * structureWall + 1], wf[3 * structureWall + 2]));
+        moveStructure();
+      }
       if (sim.steps() % recordEvery == 0 || sim.steps() == totalSteps) {
         const Diagnostics d = sim.diagnostics();
         if (d.nonFinite) {
@@ -221,6 +283,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     const double wall = wallSeconds();
     progress.finish();
     loads.close();
+    loadsH5.flush();
 
     JsonObject kernels;
     for (const auto &[label, seconds] : sim.timers().seconds())
@@ -251,6 +314,10 @@ int runMain(const RunOptions &options, const char *argv0) {
         .add("walls", walls)
         .add("spheres", spheres)
         .add("kernel_seconds", kernels);
+    if (structureWall >= 0) {
+      addLoadStatistics(summary, analyzeLoad(seriesT, seriesFx), "");
+      addLoadStatistics(summary, analyzeLoad(seriesT, seriesFz), "_z");
+    }
     if (bending) {
       const BendingResult br = bendingTest.result();
       summary.add("beam_failed", br.failed)
@@ -282,6 +349,22 @@ int runMain(const RunOptions &options, const char *argv0) {
     }
   }
   return status;
+}
+
+int analyzeMain(const std::string &path) {
+  try {
+    const auto t = readLoadColumn(path, "time_s");
+    JsonObject out;
+    out.add("file", path);
+    for (const auto &[column, suffix] :
+         {std::pair<std::string, std::string>{"structure_Fx_N", ""}, {"structure_Fz_N", "_z"}})
+      addLoadStatistics(out, analyzeLoad(t, readLoadColumn(path, column)), suffix);
+    std::cout << out.str() << "\n";
+  } catch (const std::exception &e) {
+    std::cerr << "icedem: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return kExitOk;
 }
 
 int infoMain(int threads, const char *argv0) {

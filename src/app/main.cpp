@@ -19,6 +19,10 @@ int main(int argc, char **argv) {
   runCmd->add_option("--threads", run.threads, "host threads (OpenMP backend)");
   runCmd->add_flag("-q,--quiet", run.quiet, "no progress line");
 
+  std::string loadsPath;
+  auto *analyzeCmd = app.add_subcommand("analyze", "load statistics (F0, Fb, Fc, mean, std, frequency) of loads.h5");
+  analyzeCmd->add_option("loads", loadsPath, "loads.h5 of a finished run")->required()->check(CLI::ExistingFile);
+
   int infoThreads = 0;
   auto *infoCmd = app.add_subcommand("info", "Kokkos version, backend, threads and device");
   infoCmd->add_option("--threads", infoThreads, "host threads (OpenMP backend)");
@@ -31,6 +35,8 @@ int main(int argc, char **argv) {
   }
   if (*runCmd)
     return icedem::runMain(run, argv[0]);
+  if (*analyzeCmd)
+    return icedem::analyzeMain(loadsPath);
   if (*infoCmd)
     return icedem::infoMain(infoThreads, argv[0]);
   return icedem::kExitBadInput;

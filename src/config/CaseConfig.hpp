@@ -51,11 +51,42 @@ struct BondConfig {
 
 struct PlateConfig {
   bool present = false;
-  double length = 1.0, width = 1.0;    ///< along x and y [m]
-  int layers = 1;                      ///< particle layers through the thickness
-  std::string packing = "hex";         ///< "hex" (in-plane triangular) or "cubic"
-  Array3 origin{0.0, 0.0, 0.0};        ///< lower corner of the plate's particle centres
-  std::vector<std::string> fixedEdges; ///< of "x-", "x+", "y-", "y+"
+  double length = 1.0, width = 1.0;     ///< along x and y [m]
+  int layers = 1;                       ///< particle layers through the thickness
+  std::string packing = "hex";          ///< "hex" (in-plane triangular) or "cubic"
+  Array3 origin{0.0, 0.0, 0.0};         ///< lower corner of the plate's particle centres
+  std::vector<std::string> fixedEdges;  ///< of "x-", "x+", "y-", "y+"
+  std::vector<std::string> drivenEdges; ///< edges whose particles move at drive_velocity
+  Array3 driveVelocity{0.0, 0.0, 0.0};  ///< velocity of driven edges [m/s]
+  bool floating = false;                ///< start at the floating equilibrium draft (needs [water])
+};
+
+/// \brief Sea water below z = level: buoyancy of each sphere's submerged cap, quadratic drag.
+struct WaterConfig {
+  bool present = false;
+  double density = 1025.0; ///< [kg/m^3]
+  double level = 0.0;      ///< [m]
+  double drag = 0.5;       ///< drag coefficient on the projected area
+  Array3 current{0.0, 0.0, 0.0};
+};
+
+/// \brief The rigid structure the ice loads: a surface of revolution about a vertical axis through
+/// `position` (at the waterline), on a spring-damper per horizontal axis (M, xi, K), towed at
+/// `velocity` (HSVA carriage, the spring between carriage and body) or on fixed ground.
+struct StructureConfig {
+  bool present = false;
+  std::string shape = "upward_cone";      ///< cylinder, upward_cone, downward_cone, combined_cone, profile
+  double waterlineDiameter = 0.6;         ///< [m]
+  double upwardAngle = 61.4;              ///< cone angle from the horizontal [deg]
+  double downwardAngle = 45.0;            ///< [deg]
+  double columnDiameter = 0.3;            ///< the pile above/below the cones (necks) [m]
+  double junction = 0.0;                  ///< combined cone: height of the widest section [m]
+  double top = 0.5, bottom = -0.3;        ///< extent of the structure along z [m]
+  std::vector<double> profileR, profileZ; ///< shape = "profile": meridian points (z ascending)
+  Array3 position{0.0, 0.0, 0.0};
+  Array3 velocity{0.0, 0.0, 0.0}; ///< towing velocity (motion = "towed")
+  std::string motion = "towed";   ///< "towed" or "fixed"
+  double mass = 1000.0, dampingRatio = 0.03, stiffness = 1e7;
 };
 
 /// \brief A box-shaped bonded sample (the bending beam): centres fill [origin, origin + size].
@@ -98,6 +129,8 @@ struct CaseConfig {
   ContactConfig contact;
   BondConfig bond;
   PlateConfig plate;
+  WaterConfig water;
+  StructureConfig structure;
   BeamConfig beam;
   BendingConfig bending;
   std::vector<SphereConfig> spheres;

@@ -42,7 +42,7 @@ Range atLeast(double v) { return {v, kInf, true, true}; }
 Range above(double v) { return {v, kInf, false, true}; }
 Range between(double a, double b) { return {a, b, true, true}; }
 
-enum class Kind { Double, Int, String, Vec3, StringList };
+enum class Kind { Double, Int, String, Vec3, StringList, Bool, NumList };
 
 /// One key of a table: its type, where its value goes and what it may be.
 struct Entry {
@@ -78,6 +78,12 @@ struct Table {
   void strList(const std::string &k, std::vector<std::string> &v, std::vector<std::string> choices,
                const std::string &help) {
     entries.push_back({k, Kind::StringList, &v, {}, std::move(choices), help});
+  }
+  void boolean(const std::string &k, bool &v, const std::string &help) {
+    entries.push_back({k, Kind::Bool, &v, {}, {}, help});
+  }
+  void numList(const std::string &k, std::vector<double> &v, Range r, const std::string &help) {
+    entries.push_back({k, Kind::NumList, &v, r, {}, help});
   }
 };
 
@@ -130,6 +136,38 @@ void describePlate(PlateConfig &c, Table &t) {
   t.str("packing", c.packing, {"hex", "cubic"}, "in-plane packing");
   t.vec3("origin", c.origin, "lower corner of the particle centres [m]");
   t.strList("fixed_edges", c.fixedEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles are fixed");
+  t.strList("driven_edges", c.drivenEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles move at drive_velocity");
+  t.vec3("drive_velocity", c.driveVelocity, "velocity of the driven edges [m/s]");
+  t.boolean("floating", c.floating, "start at the floating equilibrium draft (needs [water])");
+}
+
+void describeWater(WaterConfig &c, Table &t) {
+  t.name = "water";
+  t.num("density", c.density, above(0), "water density [kg/m^3]");
+  t.num("level", c.level, {}, "sea level z [m]");
+  t.num("drag_coefficient", c.drag, atLeast(0), "quadratic drag coefficient on the submerged projected area");
+  t.vec3("current", c.current, "water velocity [m/s]");
+}
+
+void describeStructure(StructureConfig &c, Table &t) {
+  t.name = "structure";
+  t.str("shape", c.shape, {"cylinder", "upward_cone", "downward_cone", "combined_cone", "profile"},
+        "surface of revolution");
+  t.num("waterline_diameter", c.waterlineDiameter, above(0), "diameter at the waterline [m]");
+  t.num("upward_angle", c.upwardAngle, {0, 90, false, false}, "upward cone angle from the horizontal [deg]");
+  t.num("downward_angle", c.downwardAngle, {0, 90, false, false}, "downward cone angle from the horizontal [deg]");
+  t.num("column_diameter", c.columnDiameter, above(0), "diameter of the pile the cones meet (necks) [m]");
+  t.num("junction", c.junction, {}, "combined cone: height of its widest section [m]");
+  t.num("top", c.top, {}, "top of the structure [m]");
+  t.num("bottom", c.bottom, {}, "bottom of the structure [m]");
+  t.numList("profile_r", c.profileR, atLeast(0), "shape = profile: meridian radii [m]");
+  t.numList("profile_z", c.profileZ, {}, "shape = profile: meridian heights, ascending [m]");
+  t.vec3("position", c.position, "axis point at the waterline [m]");
+  t.vec3("velocity", c.velocity, "towing velocity [m/s] (motion = towed)");
+  t.str("motion", c.motion, {"towed", "fixed"}, "towed by a carriage through the spring, or on fixed ground");
+  t.num("mass", c.mass, above(0), "structure mass M [kg]");
+  t.num("damping_ratio", c.dampingRatio, between(0, 1), "structure damping ratio xi");
+  t.num("stiffness", c.stiffness, above(0), "structure stiffness K [N/m]");
 }
 
 void describeBeam(BeamConfig &c, Table &t) {
@@ -253,6 +291,27 @@ void assign(const Entry &e, const toml::node &node, const std::string &file, con
     *static_cast<Array3 *>(e.target) = v;
     break;
   }
+  case Kind::Bool: {
+    auto bv = node.as_boolean();
+    if (!bv)
+      fail(node, file, key, "expected true or false");
+    *static_cast<bool *>(e.target) = bv->get();
+    break;
+  }
+  case Kind::NumList: {
+    auto arr = node.as_array();
+    if (!arr)
+      fail(node, file, key, "expected an array of numbers");
+    std::vector<double> out;
+    for (const auto &item : *arr) {
+      const double v = asNumber(item, file, key);
+      if (!e.range.contains(v))
+        fail(item, file, key, "element out of range; allowed: " + e.range.text());
+      out.push_back(v);
+    }
+    *static_cast<std::vector<double> *>(e.target) = out;
+    break;
+  }
   case Kind::StringList: {
     auto arr = node.as_array();
     if (!arr)
@@ -304,6 +363,8 @@ std::vector<std::pair<std::string, Describer>> singleTables(CaseConfig &c) {
           {"contact", [&](Table &t) { describeContact(c.contact, t); }},
           {"bond", [&](Table &t) { describeBond(c.bond, t); }},
           {"plate", [&](Table &t) { describePlate(c.plate, t); }},
+          {"water", [&](Table &t) { describeWater(c.water, t); }},
+          {"structure", [&](Table &t) { describeStructure(c.structure, t); }},
           {"beam", [&](Table &t) { describeBeam(c.beam, t); }},
           {"bending", [&](Table &t) { describeBending(c.bending, t); }}};
 }
@@ -362,6 +423,20 @@ void checkCrossFields(const CaseConfig &c) {
     throw ConfigError(f + ": [bond] salinity and temperature go together; give both or neither");
   if (!c.plate.present && !c.beam.present && c.spheres.empty())
     throw ConfigError(f + ": the case has no particles: give a [plate], a [beam] or at least one [[sphere]]");
+  if (c.plate.floating && !c.water.present)
+    throw ConfigError(f + ": plate.floating = true needs a [water] table");
+  if (c.structure.present && c.structure.shape == "profile") {
+    if (c.structure.profileR.size() != c.structure.profileZ.size() || c.structure.profileR.size() < 2 ||
+        c.structure.profileR.size() > 12)
+      throw ConfigError(f + ": structure.profile_r and profile_z need the same number of points, 2 to 12");
+    for (size_t k = 1; k < c.structure.profileZ.size(); ++k)
+      if (c.structure.profileZ[k] < c.structure.profileZ[k - 1])
+        throw ConfigError(f + ": structure.profile_z must ascend");
+  }
+  if (c.structure.present && !(c.structure.bottom < c.structure.top))
+    throw ConfigError(f + ": structure.bottom must be below structure.top");
+  if (c.walls.size() + (c.structure.present ? 1 : 0) + (c.bending.present ? 3 : 0) > 8)
+    throw ConfigError(f + ": at most 8 walls (structure and rollers included)");
   if (c.bending.present) {
     if (!c.beam.present)
       throw ConfigError(f + ": [bending] needs a [beam] to bend");
@@ -423,6 +498,10 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
         c.plate.present = true;
       if (name == "beam")
         c.beam.present = true;
+      if (name == "water")
+        c.water.present = true;
+      if (name == "structure")
+        c.structure.present = true;
       if (name == "bending")
         c.bending.present = true;
       done = true;
@@ -449,7 +528,9 @@ CaseConfig loadCase(const std::string &path, const std::vector<std::string> &ove
       continue;
     }
     fail(node, path, name,
-         "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, beam, bending, [[sphere]], "
+         "unknown key; allowed at the top level: title, run, ice, contact, bond, plate, water, structure, beam, "
+         "bending, "
+         "[[sphere]], "
          "[[wall]]");
   }
   checkCrossFields(c);
@@ -494,6 +575,14 @@ std::string valueText(const Entry &e) {
     const auto &v = *static_cast<const Array3 *>(e.target);
     return "[" + formatDouble(v[0]) + ", " + formatDouble(v[1]) + ", " + formatDouble(v[2]) + "]";
   }
+  case Kind::Bool:
+    return *static_cast<const bool *>(e.target) ? "true" : "false";
+  case Kind::NumList: {
+    std::string out = "[";
+    for (double v : *static_cast<const std::vector<double> *>(e.target))
+      out += (out.size() > 1 ? ", " : "") + formatDouble(v);
+    return out + "]";
+  }
   case Kind::StringList: {
     std::string out = "[";
     for (const auto &item : *static_cast<const std::vector<std::string> *>(e.target))
@@ -529,6 +618,7 @@ std::string resolvedCaseToml(const CaseConfig &config, const std::vector<std::pa
     << "title = " << quoted(c.title) << "\n\n";
   for (auto &[name, describe] : singleTables(c)) {
     if ((name == "plate" && !c.plate.present) || (name == "beam" && !c.beam.present) ||
+        (name == "water" && !c.water.present) || (name == "structure" && !c.structure.present) ||
         (name == "bending" && !c.bending.present))
       continue;
     Table schema;

@@ -208,6 +208,10 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
     return std::find(plate.fixedEdges.begin(), plate.fixedEdges.end(), edge) != plate.fixedEdges.end();
   };
   const bool xm = has("x-"), xp = has("x+"), ym = has("y-"), yp = has("y+");
+  auto driven = [&](const char *edge) {
+    return std::find(plate.drivenEdges.begin(), plate.drivenEdges.end(), edge) != plate.drivenEdges.end();
+  };
+  const bool dxm = driven("x-"), dxp = driven("x+"), dym = driven("y-"), dyp = driven("y+");
   for (int l = 0; l < plate.layers; ++l)
     for (int r = 0; r < rows; ++r) {
       const double shift = (hex && (r % 2 == 1)) ? 0.5 * D : 0.0;
@@ -218,7 +222,10 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
         p.radius = 0.5 * D;
         p.density = density;
         const bool edge = (xm && c == 0) || (xp && c == nc - 1) || (ym && r == 0) || (yp && r == rows - 1);
-        p.flag = edge ? kFixed : kFree;
+        const bool drive = (dxm && c == 0) || (dxp && c == nc - 1) || (dym && r == 0) || (dyp && r == rows - 1);
+        p.flag = edge ? kFixed : (drive ? kDriven : kFree);
+        if (drive)
+          p.v = vec(plate.driveVelocity);
         scene.particles.push_back(p);
       }
     }
@@ -226,10 +233,77 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
   return first;
 }
 
+std::vector<std::pair<double, double>> structureProfile(const StructureConfig &s) {
+  std::vector<std::pair<double, double>> p;
+  const double Rw = 0.5 * s.waterlineDiameter, Rc = 0.5 * s.columnDiameter;
+  const double tu = std::tan(s.upwardAngle * M_PI / 180.0), td = std::tan(s.downwardAngle * M_PI / 180.0);
+  const double zb = s.bottom, zt = s.top;
+  if (s.shape == "profile") {
+    for (size_t k = 0; k < s.profileR.size(); ++k)
+      p.push_back({s.profileR[k], s.profileZ[k]});
+    return p;
+  }
+  p.push_back({0.0, zb});
+  if (s.shape == "cylinder") {
+    p.push_back({Rw, zb});
+    p.push_back({Rw, zt});
+  } else if (s.shape == "upward_cone") {
+    // r(z) = Rw - z / tan(theta_u) from the bottom up to the neck where it meets the column.
+    const double zNeck = std::min(zt, (Rw - Rc) * tu);
+    p.push_back({Rw - zb / tu, zb});
+    p.push_back({Rw - zNeck / tu, zNeck});
+    if (zNeck < zt)
+      p.push_back({Rc, zt});
+  } else if (s.shape == "downward_cone") {
+    // r(z) = Rw + z / tan(theta_d) from the neck below up to the top.
+    const double zNeck = std::max(zb, -(Rw - Rc) * td);
+    if (zNeck > zb)
+      p.push_back({Rc, zb});
+    p.push_back({Rw + zNeck / td, zNeck});
+    p.push_back({Rw + zt / td, zt});
+  } else { // combined cone: downward cone below the junction, upward cone above it
+    const double zj = s.junction;
+    // The waterline lies on one of the two cones; the widest radius follows from it.
+    const double Rj = zj <= 0.0 ? Rw + (0.0 - zj) / tu : Rw + zj / td;
+    const double zLow = std::max(zb, zj - (Rj - Rc) * td), zHigh = std::min(zt, zj + (Rj - Rc) * tu);
+    if (zLow > zb)
+      p.push_back({Rc, zb});
+    p.push_back({Rj - (zj - zLow) / td, zLow});
+    p.push_back({Rj, zj});
+    p.push_back({Rj - (zHigh - zj) / tu, zHigh});
+    if (zHigh < zt)
+      p.push_back({Rc, zt});
+  }
+  p.push_back({0.0, zt});
+  return p;
+}
+
+double floatingCentreDepth(double r, int layers, double D, double ratio) {
+  const double volume = 4.0 / 3.0 * M_PI * r * r * r * layers;
+  auto submerged = [&](double depth) { // depth of the lowest centre below the level
+    double v = 0.0;
+    for (int l = 0; l < layers; ++l)
+      v += submergedVolume(r, l * D - depth);
+    return v;
+  };
+  double lo = -r, hi = (layers - 1) * D + r;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (submerged(mid) < ratio * volume ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 Scene buildScene(const CaseConfig &config) {
   Scene scene;
-  if (config.plate.present)
-    addPlate(scene, config.plate, config.ice.diameter, config.ice.density);
+  if (config.plate.present) {
+    PlateConfig plate = config.plate;
+    if (plate.floating) // the sheet starts at rest at its equilibrium draft
+      plate.origin[2] =
+          config.water.level - floatingCentreDepth(0.5 * config.ice.diameter, plate.layers, config.ice.diameter,
+                                                   config.ice.density / config.water.density);
+    addPlate(scene, plate, config.ice.diameter, config.ice.density);
+  }
   if (config.beam.present) {
     scene.beamExtents = addBeam(scene, config.beam, config.ice.diameter, config.ice.density);
     if (config.bending.present)
@@ -243,6 +317,24 @@ Scene buildScene(const CaseConfig &config) {
     p.density = s.density;
     scene.particles.push_back(p);
   }
+  if (config.structure.present) {
+    const auto profile = structureProfile(config.structure);
+    if (profile.size() > size_t(kMaxProfilePoints))
+      throw ConfigError(config.path + ": structure profile has more than " + std::to_string(kMaxProfilePoints) +
+                        " points");
+    Wall w;
+    w.type = WallType::Revolution;
+    w.point = vec(config.structure.position);
+    w.axis = {0, 0, 1};
+    w.velocity = {0, 0, 0}; // its motion comes from the structure model
+    w.profilePoints = int(profile.size());
+    for (size_t k = 0; k < profile.size(); ++k) {
+      w.profileR[k] = profile[k].first;
+      w.profileZ[k] = profile[k].second;
+    }
+    scene.walls.push_back(w);
+    scene.wallNames.push_back("structure");
+  }
   for (const auto &wc : config.walls) {
     Wall w;
     w.type = wc.type == "cylinder" ? WallType::Cylinder : WallType::Plane;
@@ -254,6 +346,17 @@ Scene buildScene(const CaseConfig &config) {
     scene.walls.push_back(w);
     scene.wallNames.push_back(wc.name);
   }
+  // No wall may start inside the ice: the stiff contact would fire it apart in the first step.
+  for (size_t k = 0; k < scene.walls.size(); ++k)
+    for (const auto &p : scene.particles) {
+      const WallContact c = wallContact(scene.walls[k], scene.walls[k].point, p.x, p.radius);
+      if (c.overlap > 1e-6 * p.radius) {
+        std::ostringstream msg;
+        msg << config.path << ": wall '" << scene.wallNames[k] << "' overlaps the particle at (" << p.x.x << ", "
+            << p.x.y << ", " << p.x.z << ") by " << c.overlap << " m at t = 0; move it clear of the ice";
+        throw ConfigError(msg.str());
+      }
+    }
   return scene;
 }
 
@@ -282,6 +385,13 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.bond.zeta = c.bond.dampingRatio < 0 ? p.particleContact.zeta : c.bond.dampingRatio;
 
   p.gravity = vec(c.run.gravity);
+  p.driveVelocity = vec(c.plate.driveVelocity);
+  p.water = c.water.present;
+  p.waterLaw.density = c.water.density;
+  p.waterLaw.level = c.water.level;
+  p.waterLaw.drag = c.water.drag;
+  p.waterLaw.current = vec(c.water.current);
+  p.waterLaw.gravity = -c.run.gravity[2];
   double dMax = 0.0;
   for (const auto &q : scene.particles)
     dMax = std::max(dMax, 2.0 * q.radius);

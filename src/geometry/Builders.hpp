@@ -31,6 +31,16 @@ void bondNeighbours(Scene &scene, int first, double maxDistance);
 /// included); a spatial hash with cells of the largest contact range.
 void bondByGap(Scene &scene, int first, double maxGap);
 
+/// \brief Meridian (radius, height) points, heights ascending, of a structure's surface of
+/// revolution, closed on the axis at its bottom and top. Cones are straight lines of the given angle
+/// from the horizontal through the waterline radius, cut where they meet the column (necks).
+std::vector<std::pair<double, double>> structureProfile(const StructureConfig &s);
+
+/// \brief Depth below the sea level of the lowest particle centre for a sheet of `layers` layers of
+/// spheres (radius r, layers D apart) floating at rest: its submerged cap volume equals
+/// rho_i / rho_w of its volume (bisection).
+double floatingCentreDepth(double r, int layers, double D, double densityRatio);
+
 /// \brief The scene of a case: plate, spheres and walls.
 Scene buildScene(const CaseConfig &config);
 

@@ -3,6 +3,7 @@
 #include "../../kernels/State.hpp"
 #include "../../kernels/models/ContactLaw.hpp"
 #include "../../kernels/models/ParallelBond.hpp"
+#include "../../kernels/models/WaterLaw.hpp"
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct SimParams {
   ContactLaw particleContact, wallContact;
   BondLaw bond;
   Vec3 gravity{0.0, 0.0, -9.81};
+  bool water = false; ///< buoyancy and drag below the sea level
+  WaterLaw waterLaw;
   Vec3 driveVelocity{};
   double dt = 0.0;        ///< time step [s]
   double skin = 0.0;      ///< Verlet skin [m]

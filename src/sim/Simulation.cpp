@@ -5,6 +5,7 @@
 #include "../../kernels/Integrate.hpp"
 #include "../../kernels/NeighborList.hpp"
 #include "../../kernels/WallForces.hpp"
+#include "../../kernels/WaterForces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -109,12 +110,16 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   bondsInitial_ = (long long)scene.bonds.size();
 
   nWalls_ = int(scene.walls.size());
+  if (nWalls_ > kMaxWalls)
+    throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxWalls) + " walls");
+  externalMotion_.assign(nWalls_, false);
   walls_ = WallView("icedem::walls", std::max(1, nWalls_));
   auto wh = Kokkos::create_mirror_view(walls_);
   for (int k = 0; k < nWalls_; ++k) {
     Wall wall = scene.walls[k];
     wall.axis = (1.0 / norm(wall.axis)) * wall.axis;
     wh(k) = wall;
+    wallVelocity_.push_back(wall.velocity);
   }
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
@@ -192,10 +197,24 @@ void Simulation::computeForces(double atTime) {
   timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt); });
   timers_.time("icedem::contacts",
                [&] { computeContactForces(particles_, bonds_, contacts_, params_.particleContact, dt); });
-  if (nWalls_ > 0)
+  if (params_.water)
+    timers_.time("icedem::water", [&] { computeWaterForces(particles_, params_.waterLaw); });
+  if (nWalls_ > 0) {
+    for (int k = 0; k < nWalls_; ++k)
+      if (!externalMotion_[k]) {
+        motion_.offset[k] = atTime * wallVelocity_[k];
+        motion_.velocity[k] = wallVelocity_[k];
+      }
     timers_.time("icedem::walls", [&] {
-      computeWallForces(particles_, contacts_, walls_, nWalls_, params_.wallContact, dt, atTime, wallForce_.data());
+      computeWallForces(particles_, contacts_, walls_, nWalls_, params_.wallContact, motion_, dt, wallForce_.data());
     });
+  }
+}
+
+void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) {
+  externalMotion_.at(k) = true;
+  motion_.offset[k] = offset;
+  motion_.velocity[k] = velocity;
 }
 
 void Simulation::step() {

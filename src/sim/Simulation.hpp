@@ -2,6 +2,7 @@
 /// \brief The bonded-particle DEM engine: owns the device state and advances it step by step.
 #include "../../kernels/Diagnostics.hpp"
 #include "../../kernels/SortByCell.hpp"
+#include "../../kernels/WallForces.hpp"
 #include "Scene.hpp"
 
 #include <map>
@@ -56,6 +57,9 @@ public:
   long long intactBonds() const { return countIntactBondRows(particles_, bonds_) / 2; }
   const SimParams &params() const { return params_; }
 
+  /// Moves wall k from now on as given (offset from its reference point, velocity): a structure
+  /// whose motion the host integrates. Other walls move at their constant velocity.
+  void setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity);
   /// Force on each wall from the particles at the last step (3 per wall).
   const std::vector<double> &wallForces() const { return wallForce_; }
   Diagnostics diagnostics() const { return computeDiagnostics(particles_); }
@@ -93,6 +97,9 @@ private:
   CellList cells_;
   WallView walls_;
   int nWalls_ = 0;
+  WallMotion motion_;
+  std::vector<bool> externalMotion_;
+  std::vector<Vec3> wallVelocity_;
   double rMax_ = 0.0;
   double time_ = 0.0;
   long long steps_ = 0, bondsInitial_ = 0, rebuilds_ = 0, sorts_ = 0;

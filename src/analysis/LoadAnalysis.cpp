@@ -1,0 +1,113 @@
+#include "LoadAnalysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace icedem {
+
+LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<double> &signedLoad) {
+  LoadStatistics s;
+  const size_t n = std::min(t.size(), signedLoad.size());
+  // The load is analysed in the direction of its mean: along the ice drift for x; for z down on an
+  // upward cone (the ice rides up), up on a downward one.
+  double total = 0.0;
+  for (size_t k = 0; k < n; ++k)
+    total += signedLoad[k];
+  const double sign = total < 0.0 ? -1.0 : 1.0;
+  std::vector<double> F(n);
+  for (size_t k = 0; k < n; ++k)
+    F[k] = sign * signedLoad[k];
+  s.sign = int(sign);
+  if (n < 4)
+    return s;
+  double fmax = 0.0;
+  for (size_t k = 0; k < n; ++k)
+    fmax = std::max(fmax, std::fabs(F[k]));
+  size_t start = 0;
+  while (start < n && std::fabs(F[start]) <= 0.01 * fmax)
+    ++start;
+  if (start + 4 > n)
+    return s;
+  s.windowStart = t[start];
+  s.windowEnd = t[n - 1];
+  const size_t m = n - start;
+  double sum = 0.0, sum2 = 0.0;
+  s.F0 = F[start];
+  for (size_t k = start; k < n; ++k) {
+    sum += F[k];
+    s.F0 = std::max(s.F0, F[k]);
+  }
+  s.mean = sum / double(m);
+  for (size_t k = start; k < n; ++k)
+    sum2 += (F[k] - s.mean) * (F[k] - s.mean);
+  s.std = std::sqrt(sum2 / double(m));
+
+  // Breaking peaks and the troughs between them.
+  const double threshold = s.mean + 0.5 * s.std;
+  std::vector<double> peakT, peakF, troughs;
+  double candidate = -1e300, candidateT = 0.0, trough = 1e300;
+  bool rising = true;
+  for (size_t k = start; k < n; ++k) {
+    if (rising) {
+      if (F[k] > candidate) {
+        candidate = F[k];
+        candidateT = t[k];
+      }
+      if (candidate > threshold && F[k] < 0.5 * candidate) {
+        if (!peakF.empty())
+          troughs.push_back(trough);
+        peakF.push_back(candidate);
+        peakT.push_back(candidateT);
+        rising = false;
+        trough = F[k];
+      }
+    } else {
+      trough = std::min(trough, F[k]);
+      if (F[k] > threshold) { // loading again towards the next failure
+        rising = true;
+        candidate = F[k];
+        candidateT = t[k];
+      }
+    }
+  }
+  s.breakingPeaks = int(peakF.size());
+  if (!peakF.empty()) {
+    double acc = 0.0;
+    for (double f : peakF)
+      acc += f;
+    s.Fb = acc / double(peakF.size());
+  }
+  if (!troughs.empty()) {
+    double acc = 0.0;
+    for (double f : troughs)
+      acc += f;
+    s.Fc = acc / double(troughs.size());
+  }
+  if (peakT.size() >= 2)
+    s.frequencyPeaks = double(peakT.size() - 1) / (peakT.back() - peakT.front());
+
+  // Spectrum: DFT of the windowed, mean-free signal (decimated to at most 4096 samples).
+  const size_t stride = std::max<size_t>(1, m / 4096);
+  std::vector<double> x;
+  for (size_t k = start; k < n; k += stride)
+    x.push_back(F[k] - s.mean);
+  const size_t N = x.size();
+  const double dtS = (t[n - 1] - t[start]) / double(m - 1) * double(stride);
+  double bestAmp = 0.0;
+  for (size_t j = 2; j <= N / 2; ++j) {
+    double re = 0.0, im = 0.0;
+    for (size_t k = 0; k < N; ++k) {
+      const double phase = 2.0 * M_PI * double(j) * double(k) / double(N);
+      re += x[k] * std::cos(phase);
+      im -= x[k] * std::sin(phase);
+    }
+    const double amp = re * re + im * im;
+    if (amp > bestAmp) {
+      bestAmp = amp;
+      s.frequencySpectrum = double(j) / (double(N) * dtS);
+    }
+  }
+  return s;
+}
+
+} // namespace icedem

@@ -1,0 +1,117 @@
+// HDF5 load histories (host-only: no Kokkos header).
+#include "LoadsFile.hpp"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace icedem {
+
+namespace {
+constexpr hsize_t kChunk = 1024;
+}
+
+LoadsFile::LoadsFile(const std::string &path, const std::vector<LoadColumn> &columns) {
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error("cannot create " + path);
+  const hid_t group = H5Gcreate2(file_, "/loads", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  for (const auto &c : columns) {
+    hsize_t dims = 0, maxDims = H5S_UNLIMITED, chunk = kChunk;
+    const hid_t space = H5Screate_simple(1, &dims, &maxDims);
+    const hid_t props = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(props, 1, &chunk);
+    H5Pset_deflate(props, 4);
+    const hid_t ds = H5Dcreate2(group, c.name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, props, H5P_DEFAULT);
+    const hid_t strType = H5Tcopy(H5T_C_S1);
+    H5Tset_size(strType, c.units.size() + 1);
+    const hid_t aspace = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2(ds, "units", strType, aspace, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attr, strType, c.units.c_str());
+    H5Aclose(attr);
+    H5Sclose(aspace);
+    H5Tclose(strType);
+    H5Pclose(props);
+    H5Sclose(space);
+    datasets_.push_back(ds);
+  }
+  H5Gclose(group);
+  buffer_.assign(columns.size(), {});
+}
+
+LoadsFile::~LoadsFile() {
+  flush();
+  for (auto ds : datasets_)
+    H5Dclose(ds);
+  if (file_ >= 0)
+    H5Fclose(file_);
+}
+
+void LoadsFile::append(const std::vector<double> &row) {
+  for (size_t c = 0; c < buffer_.size() && c < row.size(); ++c)
+    buffer_[c].push_back(row[c]);
+  if (!buffer_.empty() && buffer_[0].size() >= kChunk)
+    flush();
+}
+
+void LoadsFile::flush() {
+  if (buffer_.empty() || buffer_[0].empty())
+    return;
+  const hsize_t count = buffer_[0].size(), offset = rows_, total = rows_ + count;
+  for (size_t c = 0; c < datasets_.size(); ++c) {
+    H5Dset_extent(datasets_[c], &total);
+    const hid_t fileSpace = H5Dget_space(datasets_[c]);
+    H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
+    const hid_t memSpace = H5Screate_simple(1, &count, nullptr);
+    H5Dwrite(datasets_[c], H5T_NATIVE_DOUBLE, memSpace, fileSpace, H5P_DEFAULT, buffer_[c].data());
+    H5Sclose(memSpace);
+    H5Sclose(fileSpace);
+    buffer_[c].clear();
+  }
+  rows_ = total;
+  H5Fflush(file_, H5F_SCOPE_LOCAL);
+}
+
+std::vector<double> readLoadColumn(const std::string &path, const std::string &name) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    throw std::runtime_error("cannot open " + path + " as HDF5");
+  const std::string full = "/loads/" + name;
+  if (H5Lexists(file, "/loads", H5P_DEFAULT) <= 0 || H5Lexists(file, full.c_str(), H5P_DEFAULT) <= 0) {
+    H5Fclose(file);
+    throw std::runtime_error(path + " has no dataset " + full);
+  }
+  const hid_t ds = H5Dopen2(file, full.c_str(), H5P_DEFAULT);
+  const hid_t space = H5Dget_space(ds);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  std::vector<double> out(n);
+  if (n > 0)
+    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  H5Fclose(file);
+  return out;
+}
+
+std::vector<std::string> loadColumnNames(const std::string &path) {
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0)
+    throw std::runtime_error("cannot open " + path + " as HDF5");
+  std::vector<std::string> names;
+  const hid_t group = H5Gopen2(file, "/loads", H5P_DEFAULT);
+  if (group >= 0) {
+    H5G_info_t info;
+    H5Gget_info(group, &info);
+    for (hsize_t k = 0; k < info.nlinks; ++k) {
+      char buf[256];
+      H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+      names.push_back(buf);
+    }
+    H5Gclose(group);
+  }
+  H5Fclose(file);
+  return names;
+}
+
+} // namespace icedem
