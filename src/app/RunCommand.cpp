@@ -5,6 +5,7 @@
 #include "../geometry/Builders.hpp"
 #include "../io/Json.hpp"
 #include "../io/LoadsFile.hpp"
+#include "../io/SnapshotsFile.hpp"
 #include "../structure/StructureModel.hpp"
 #include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -241,6 +243,30 @@ int runMain(const RunOptions &options, const char *argv0) {
       loadsH5.append(row);
     };
 
+    // Snapshots for ParaView: positions, velocities, radii, intact bonds, fragments.
+    std::unique_ptr<SnapshotsFile> snapshots;
+    const long long snapshotEvery =
+        config.run.snapshotInterval > 0
+            ? std::max(1LL, (long long)std::llround(config.run.snapshotInterval / params.dt))
+            : 0;
+    auto snapshot = [&] {
+      if (!snapshots)
+        snapshots = std::make_unique<SnapshotsFile>((out / "snapshots.h5").string(), (out / "snapshots.xdmf").string());
+      const HostParticles h = sim.hostParticles(true);
+      SnapshotData d;
+      d.time = sim.time();
+      for (size_t i = 0; i < h.x.size(); ++i) {
+        d.position.insert(d.position.end(), {h.x[i].x, h.x[i].y, h.x[i].z});
+        d.velocity.insert(d.velocity.end(), {h.v[i].x, h.v[i].y, h.v[i].z});
+        d.radius.push_back(h.radius[i]);
+        d.intactBonds.push_back(h.intactBonds[i]);
+        d.fragment.push_back(h.fragment[i]);
+      }
+      snapshots->write(d);
+    };
+    if (snapshotEvery > 0)
+      snapshot();
+
     std::string failure;
     Progress progress(config.run.progressInterval, options.quiet);
     const auto start = std::chrono::steady_clock::now();
@@ -273,6 +299,8 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (bending && bendingTest.failed())
           break; // the beam has failed: the curve is complete
       }
+      if (snapshotEvery > 0 && sim.steps() % snapshotEvery == 0)
+        snapshot();
       const double wall = wallSeconds();
       if (progress.due(wall))
         progress.print(wall, sim.time(), config.run.endTime, sim.steps(), totalSteps,

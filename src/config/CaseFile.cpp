@@ -96,6 +96,8 @@ void describeRun(RunConfig &r, Table &t) {
   t.num("skin_ratio", r.skinRatio, {0, 2, false, true}, "Verlet skin / largest particle diameter");
   t.num("record_interval", r.recordInterval, above(0), "simulated time between load records [s]");
   t.num("progress_interval", r.progressInterval, above(0), "wall time between progress lines [s]");
+  t.num("snapshot_interval", r.snapshotInterval, atLeast(0),
+        "simulated time between snapshots (snapshots.h5 + snapshots.xdmf) [s]; 0 = none");
   t.num("max_speed", r.maxSpeed, above(0), "a particle faster than this stops the run [m/s]");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
 }

@@ -1,6 +1,7 @@
 #include "Simulation.hpp"
 
 #include "../../kernels/BondForces.hpp"
+#include "../../kernels/Fragments.hpp"
 #include "../../kernels/ContactForces.hpp"
 #include "../../kernels/Integrate.hpp"
 #include "../../kernels/NeighborList.hpp"
@@ -232,7 +233,7 @@ void Simulation::step() {
   ++steps_;
 }
 
-HostParticles Simulation::hostParticles() const {
+HostParticles Simulation::hostParticles(bool fragments) const {
   const int n = particles_.n;
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.v);
@@ -246,6 +247,14 @@ HostParticles Simulation::hostParticles() const {
   auto partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bonds_.partner);
   auto intact = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), bonds_.intact);
   HostParticles h;
+  if (fragments) {
+    IntView label("icedem::fragment", n);
+    labelFragments(particles_, bonds_, label);
+    auto lh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), label);
+    h.fragment.resize(n);
+    for (int i = 0; i < n; ++i)
+      h.fragment[id(i)] = lh(i);
+  }
   h.x.resize(n);
   h.v.resize(n);
   h.w.resize(n);

@@ -17,6 +17,7 @@ struct HostParticles {
   std::vector<double> radius, mass;
   std::vector<int> flags;
   std::vector<int> intactBonds;
+  std::vector<int> fragment; ///< smallest id of the particle's fragment (filled on request)
 };
 
 /// \brief Wall-clock seconds per labelled kernel (device fenced).
@@ -71,7 +72,8 @@ public:
   long long contactRebuilds() const { return rebuilds_; }
   long long sorts() const { return sorts_; }
 
-  HostParticles hostParticles() const;
+  /// Host copy ordered by id; with `fragments`, also each particle's fragment label.
+  HostParticles hostParticles(bool fragments = false) const;
   /// Position, velocity and force (bonds and contacts, without gravity) of the particle with
   /// global id `id`, copied from the device.
   struct ProbeState {
