@@ -155,6 +155,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     }
 
     Simulation sim(params, scene);
+    sim.timers().enabled = config.run.kernelTimers;
 
     // Structure on its spring-damper, towed or on fixed ground.
     int structureWall = -1, loader = -1;
