@@ -1,0 +1,140 @@
+#!/usr/bin/python3
+"""Pictures of icedem runs (matplotlib).
+
+  plot_run.py RUN_DIR          load history (Fig. 8), its spectrum, and top views of the sheet at
+                               three snapshot times coloured by broken bonds (Fig. 7)
+  plot_run.py SWEEP_DIR        over a folder of runs (e.g. runs/hsva): mean and maximum load and
+                               load frequency against the structure's speed (Fig. 11)
+
+PNGs are written into the folder given.
+"""
+import csv
+import json
+import math
+import pathlib
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def read_loads(run):
+    with open(run / "loads.csv") as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def plot_history(run):
+    loads = read_loads(run)
+    t = loads["time_s"]
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8))
+    for ax, key, label in [(axes[0], "structure_Fx_N", "Fx [N]"), (axes[1], "structure_Fz_N", "Fz [N]")]:
+        if key in loads:
+            ax.plot(t, loads[key], lw=0.6)
+            ax.set_ylabel(label)
+            ax.grid(alpha=0.3)
+    axes[1].set_xlabel("time [s]")
+    if "structure_Fx_N" in loads and len(t) > 8:
+        f = loads["structure_Fx_N"]
+        start = np.argmax(np.abs(f) > 0.01 * np.max(np.abs(f)))
+        x = f[start:] - f[start:].mean()
+        dt = (t[-1] - t[start]) / max(1, len(x) - 1)
+        spec = np.abs(np.fft.rfft(x)) / len(x)
+        freq = np.fft.rfftfreq(len(x), dt)
+        axes[2].plot(freq[1:], spec[1:], lw=0.7)
+        axes[2].set_xlim(0, min(60, freq[-1]))
+        axes[2].set_xlabel("frequency [Hz]")
+        axes[2].set_ylabel("|Fx| spectrum [N]")
+        axes[2].grid(alpha=0.3)
+    title = json.loads((run / "summary.json").read_text()).get("title", run.name) if (run / "summary.json").exists() else run.name
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(run / "loads.png", dpi=120)
+    plt.close(fig)
+
+
+def plot_snapshots(run):
+    path = run / "snapshots.h5"
+    if not path.exists():
+        return
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        keys = sorted(f["snapshots"].keys(), key=int)
+        if not keys:
+            return
+        picks = [keys[len(keys) // 4], keys[len(keys) // 2], keys[-1]] if len(keys) >= 3 else keys
+        initial = f["snapshots"][keys[0]]["intact_bonds"][:]
+        full = float(np.max(initial))
+        fig, axes = plt.subplots(1, len(picks), figsize=(5 * len(picks), 4.5), squeeze=False)
+        for ax, k in zip(axes[0], picks):
+            g = f["snapshots"][k]
+            x = g["position"][:]
+            broken = initial - g["intact_bonds"][:]
+            sc = ax.scatter(x[:, 0], x[:, 1], c=broken, s=2, cmap="inferno_r", vmin=0, vmax=full)
+            ax.set_aspect("equal")
+            ax.set_title(f"t = {g.attrs['time']:.2f} s")
+            ax.set_xlabel("x [m]")
+            ax.set_ylabel("y [m]")
+        fig.colorbar(sc, ax=axes[0].tolist(), label="broken bonds of the particle")
+        fig.savefig(run / "snapshots.png", dpi=120)
+        plt.close(fig)
+
+
+def plot_sweep(root):
+    rows = []
+    for summary in sorted(root.glob("*/summary.json")):
+        s = json.loads(summary.read_text())
+        case = (summary.parent / "case.resolved.toml").read_text()
+        speed = None
+        for line in case.splitlines():
+            if line.startswith("velocity = [") and "towing" in line:
+                speed = abs(float(line.split("[")[1].split(",")[0]))
+        if speed is None or "F0_N" not in s:
+            continue
+        rows.append((speed, s["F0_N"], s["mean_N"], s["frequency_Hz"], s.get("frequency_peaks_Hz", math.nan)))
+    if not rows:
+        return
+    rows.sort()
+    v = [r[0] for r in rows]
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    axes[0].plot(v, [r[1] for r in rows], "o-", label="maximum F0")
+    axes[0].plot(v, [r[2] for r in rows], "s-", label="mean")
+    axes[0].set_xlabel("velocity [m/s]")
+    axes[0].set_ylabel("ice load Fx [N]")
+    axes[0].legend()
+    axes[0].grid(alpha=0.3)
+    axes[1].plot(v, [r[3] for r in rows], "o-", label="spectrum peak")
+    axes[1].plot(v, [r[4] for r in rows], "s-", label="breaking peaks per second")
+    axes[1].set_xlabel("velocity [m/s]")
+    axes[1].set_ylabel("load frequency [Hz]")
+    axes[1].legend()
+    axes[1].grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(root / "velocity_sweep.png", dpi=120)
+    plt.close(fig)
+    with open(root / "velocity_sweep.csv", "w") as f:
+        f.write("velocity_m_per_s,F0_N,mean_N,frequency_Hz,frequency_peaks_Hz\n")
+        for r in rows:
+            f.write(",".join(f"{x:.6g}" for x in r) + "\n")
+
+
+def main():
+    if len(sys.argv) != 2:
+        sys.exit(__doc__)
+    root = pathlib.Path(sys.argv[1])
+    if (root / "loads.csv").exists():
+        plot_history(root)
+        plot_snapshots(root)
+    else:
+        for run in sorted(p.parent for p in root.glob("*/loads.csv")):
+            plot_history(run)
+            plot_snapshots(run)
+        plot_sweep(root)
+
+
+if __name__ == "__main__":
+    main()
