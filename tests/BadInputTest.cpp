@@ -1,5 +1,7 @@
 // Each class of bad input: exit status 2, a message naming key, value, what is allowed and the
 // position, and nothing written.
+#include "CliRun.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -25,16 +27,9 @@ fs::path scratch() {
   return dir;
 }
 
-// The binary under test: ICEDEM_BINARY from the environment (a build carried to another
-// machine), else the one this suite was built with.
-std::string icedemBinary() {
-  const char *env = std::getenv("ICEDEM_BINARY");
-  return env && *env ? env : ICEDEM_BINARY;
-}
-
 Outcome runIcedem(const std::string &args) {
   const fs::path errFile = scratch() / "stderr.txt";
-  const std::string cmd = icedemBinary() + " run " + args + " -q > /dev/null 2> " + errFile.string();
+  const std::string cmd = icedem::test::icedemBinary() + " run " + args + " -q > /dev/null 2> " + errFile.string();
   const int raw = std::system(cmd.c_str());
   Outcome o;
   o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

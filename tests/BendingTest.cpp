@@ -1,38 +1,13 @@
 // Three-point bending of the CI-sized beam (cases/bending/beam.toml: D = 20 mm, regular packing,
 // S = 6 ppt, T = -10 C) through the icedem binary: its elastic slope against beam theory and its
 // flexural strength against the bond strength.
+#include "CliRun.hpp"
 #include "src/physics/IceMaterial.hpp"
 
-#include <gtest/gtest.h>
-
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
-#include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
-
-namespace {
-
-std::string envOr(const char *name, const char *fallback) {
-  const char *v = std::getenv(name);
-  return v && *v ? v : fallback;
-}
-
-double jsonNumber(const std::string &json, const std::string &key) {
-  const std::regex re("\"" + key + "\": ([-+0-9.eE]+)");
-  std::smatch m;
-  if (!std::regex_search(json, m, re))
-    ADD_FAILURE() << "no " << key << " in summary";
-  return m.empty() ? NAN : std::stod(m[1]);
-}
-
-} // namespace
+using namespace icedem::test;
 
 // Lattice of n x n x m spheres of diameter D, face neighbours bonded (bond radius R = D/2):
 // each chain of bonds along x has axial stiffness K_N D with K_N = kn_bar A = E pi D / 4, so
@@ -49,15 +24,8 @@ double jsonNumber(const std::string &json, const std::string &key) {
 TEST(Bending, ElasticSlopeAndStrengthOfTheCiBeam) {
   const fs::path out = fs::temp_directory_path() / ("icedem_bending_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string caseFile = envOr("ICEDEM_SOURCE_DIR", ICEDEM_SOURCE_DIR) + "/cases/bending/beam.toml";
-  const std::string cmd = envOr("ICEDEM_BINARY", ICEDEM_BINARY) + std::string(" run ") + caseFile + " -q -o " +
-                          out.string() + " > /dev/null 2>&1";
-  const int raw = std::system(cmd.c_str());
-  ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << cmd;
-  std::ifstream in(out / "summary.json");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string s = ss.str();
+  ASSERT_TRUE(runQuiet(sourceDir() + "/cases/bending/beam.toml", out));
+  const std::string s = readFile(out / "summary.json");
   ASSERT_NE(s.find("\"beam_failed\": true"), std::string::npos) << s;
 
   const double E = 10e6, D = 0.02, L0 = 0.5, sigmaBMax = 1.5e6;

@@ -1,4 +1,5 @@
 // The same case twice gives a bit-identical state; with and without re-sorting, the same physics.
+#include "CliRun.hpp"
 #include "TestScenes.hpp"
 #include "src/config/CaseConfig.hpp"
 #include "src/geometry/Builders.hpp"
@@ -12,15 +13,8 @@ using namespace icedem;
 
 namespace {
 
-// The project's cases: ICEDEM_SOURCE_DIR from the environment (a build carried elsewhere), else
-// the source tree this suite was built from.
-std::string sourceDir() {
-  const char *env = std::getenv("ICEDEM_SOURCE_DIR");
-  return env && *env ? env : ICEDEM_SOURCE_DIR;
-}
-
 Simulation defaultCase(int sortInterval) {
-  const CaseConfig c = loadCase(sourceDir() + "/cases/plate_impact.toml",
+  const CaseConfig c = loadCase(test::sourceDir() + "/cases/plate_impact.toml",
                                 {"plate.length=0.5", "plate.width=0.5", "sphere.0.position=[0.25, 0.25, 0.075]"});
   const Scene s = buildScene(c);
   SimParams p = buildParams(c, s);
