@@ -1,12 +1,10 @@
 #include "Simulation.hpp"
 
 #include "../../kernels/BondForces.hpp"
-#include "../../kernels/Fragments.hpp"
 #include "../../kernels/ContactForces.hpp"
+#include "../../kernels/Fragments.hpp"
 #include "../../kernels/Integrate.hpp"
 #include "../../kernels/NeighborList.hpp"
-#include "../../kernels/WallForces.hpp"
-#include "../../kernels/WaterForces.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -128,7 +126,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   contacts_.allocate(n, params_.contactCapacity, nWalls_);
   spare_.allocate(n, params_.contactCapacity, nWalls_);
   rebuildContacts(params_.sortInterval > 0);
-  computeForces(0.0);
+  computeForces(0.0, false);
 }
 
 void Simulation::rebuildContacts(bool sort) {
@@ -193,23 +191,28 @@ void Simulation::rebuildContacts(bool sort) {
   ++rebuilds_;
 }
 
-void Simulation::computeForces(double atTime) {
+void Simulation::computeForces(double atTime, bool kick) {
   const double dt = params_.dt;
   timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt); });
   timers_.time("icedem::contacts",
                [&] { computeContactForces(particles_, bonds_, contacts_, params_.particleContact, dt); });
-  if (params_.water)
-    timers_.time("icedem::water", [&] { computeWaterForces(particles_, params_.waterLaw); });
-  if (nWalls_ > 0) {
-    for (int k = 0; k < nWalls_; ++k)
-      if (!externalMotion_[k]) {
-        motion_.offset[k] = atTime * wallVelocity_[k];
-        motion_.velocity[k] = wallVelocity_[k];
-      }
-    timers_.time("icedem::walls", [&] {
-      computeWallForces(particles_, contacts_, walls_, nWalls_, params_.wallContact, motion_, dt, wallForce_.data());
-    });
-  }
+  for (int k = 0; k < nWalls_; ++k)
+    if (!externalMotion_[k]) {
+      motion_.offset[k] = atTime * wallVelocity_[k];
+      motion_.velocity[k] = wallVelocity_[k];
+    }
+  ClosingSettings s;
+  s.wallLaw = params_.wallContact;
+  s.motion = motion_;
+  s.water = params_.water;
+  s.waterLaw = params_.waterLaw;
+  s.gravity = params_.gravity;
+  s.driveVelocity = params_.driveVelocity;
+  s.dt = dt;
+  s.nWalls = nWalls_;
+  s.kick = kick;
+  timers_.time("icedem::walls_water_kick",
+               [&] { nextDisplacement2_ = closeStep(particles_, contacts_, walls_, s, wallForce_.data()); });
 }
 
 void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) {
@@ -220,15 +223,14 @@ void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) 
 
 void Simulation::step() {
   const double dt = params_.dt;
-  double maxDisp2 = 0.0;
   timers_.time("icedem::integrate_drift",
-               [&] { maxDisp2 = integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
+               [&] { integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
+  // The closing kernel of the previous step has predicted this drift's largest displacement.
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
-  if (maxDisp2 > half * half)
+  if (nextDisplacement2_ > half * half)
     rebuildContacts(sortDue);
-  computeForces(time_ + dt);
-  timers_.time("icedem::integrate_kick", [&] { integrateKick(particles_, dt, params_.gravity); });
+  computeForces(time_ + dt, true);
   time_ += dt;
   ++steps_;
 }

@@ -2,7 +2,7 @@
 /// \brief The bonded-particle DEM engine: owns the device state and advances it step by step.
 #include "../../kernels/Diagnostics.hpp"
 #include "../../kernels/SortByCell.hpp"
-#include "../../kernels/WallForces.hpp"
+#include "../../kernels/ClosingKernel.hpp"
 #include "Scene.hpp"
 
 #include <map>
@@ -90,7 +90,8 @@ public:
   const BondState &bonds() const { return bonds_; }
 
 private:
-  void computeForces(double atTime);
+  /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick).
+  void computeForces(double atTime, bool kick);
 
   SimParams params_;
   ParticleState particles_;
@@ -103,6 +104,7 @@ private:
   std::vector<bool> externalMotion_;
   std::vector<Vec3> wallVelocity_;
   double rMax_ = 0.0;
+  double nextDisplacement2_ = 0.0; ///< squared, since the last build, after the next drift
   double time_ = 0.0;
   long long steps_ = 0, bondsInitial_ = 0, rebuilds_ = 0, sorts_ = 0;
   long long lastSortStep_ = 0;

@@ -1,0 +1,132 @@
+#pragma once
+/// \brief The last kernel of a step ("icedem::walls_water_kick"): per particle, the water force,
+/// the wall and structure contacts, the second half kick, and the displacement that the next
+/// drift will give, all in one pass. It reduces the reaction force on every wall (3 doubles per
+/// wall, summed) and the largest squared displacement since the last contact-list build that the
+/// particles will have after the next drift (one double, maximum). The host reads this one array
+/// per step: the structure's load and the rebuild decision of the next step cost one round trip.
+///
+/// Each thread reads and writes only its own particle (walls and water are one-body forces), so
+/// the kick may update the velocity in the same pass without a race.
+#include "Reduce.hpp"
+#include "State.hpp"
+#include "models/ContactLaw.hpp"
+#include "models/WaterLaw.hpp"
+
+namespace icedem {
+
+/// \brief Most walls of a case.
+constexpr int kMaxWalls = 8;
+
+/// \brief Where every wall is now: its displacement from its reference point, and its velocity
+/// (kinematic walls: velocity x time; a structure: its dynamic state). Passed by value.
+struct WallMotion {
+  Vec3 offset[kMaxWalls];
+  Vec3 velocity[kMaxWalls];
+};
+
+/// \brief What the closing kernel adds to the forces and how it integrates.
+struct ClosingSettings {
+  ContactLaw wallLaw;
+  WallMotion motion;
+  bool water = false;
+  WaterLaw waterLaw;
+  Vec3 gravity, driveVelocity;
+  double dt = 0.0;
+  int nWalls = 0;
+  bool kick = true; ///< false: forces only (the first force evaluation), velocities unchanged
+};
+
+struct ClosingKernel {
+  using value_type = double[];
+  unsigned value_count; ///< 3 per wall + 1
+  ParticleState ps;
+  ContactState cs;
+  WallView walls;
+  ClosingSettings s;
+
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
+    for (unsigned k = 0; k < value_count; ++k)
+      v[k] = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    for (unsigned k = 0; k + 1 < value_count; ++k)
+      dst[k] += src[k];
+    const unsigned last = value_count - 1;
+    if (src[last] > dst[last])
+      dst[last] = src[last];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
+    const int flag = ps.flags(i);
+    const Vec3 x = load3(ps.x, i);
+    Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
+    Vec3 f = load3(ps.f, i), t = load3(ps.t, i);
+    if (s.water && flag == kFree) {
+      const WaterForce wf = waterForce(s.waterLaw, x, v, w, ps.radius(i));
+      f += wf.force;
+      t += wf.torque;
+    }
+    if (s.nWalls > 0) {
+      const double r = ps.radius(i);
+      Vec3 fw, tw;
+      for (int k = 0; k < s.nWalls; ++k) {
+        const Wall wall = walls(k);
+        const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
+        if (c.overlap <= 0.0) {
+          store3(cs.wallHistory, i, k, Vec3{});
+          continue;
+        }
+        // Operand a is the particle, b the wall (infinite mass, no spin).
+        const Vec3 vRel = s.motion.velocity[k] - (v + cross(w, c.lever * c.normal));
+        const ContactForce cf = evaluateContact(s.wallLaw, s.wallLaw.normalStiffness(r, 0.0), ps.mass(i), c.normal,
+                                                c.overlap, vRel, load3(cs.wallHistory, i, k), s.dt, c.lever, 0.0);
+        store3(cs.wallHistory, i, k, cf.history);
+        fw += cf.forceOnA;
+        tw += cf.torqueOnA;
+        out[3 * k + 0] -= cf.forceOnA.x;
+        out[3 * k + 1] -= cf.forceOnA.y;
+        out[3 * k + 2] -= cf.forceOnA.z;
+      }
+      f += fw;
+      t += tw;
+    }
+    store3(ps.f, i, f);
+    store3(ps.t, i, t);
+
+    // Second half kick, then the position the next drift gives (the same arithmetic as
+    // integrateDrift), for the rebuild test of the next step.
+    Vec3 xNext = x;
+    if (flag == kFree) {
+      const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
+      if (s.kick) {
+        v = v + (0.5 * s.dt) * (invM * f + s.gravity);
+        w = w + (0.5 * s.dt * invI) * t;
+        store3(ps.v, i, v);
+        store3(ps.w, i, w);
+      }
+      xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
+    } else if (flag == kDriven) {
+      xNext = x + s.dt * s.driveVelocity;
+    }
+    const Vec3 d = xNext - load3(ps.xRef, i);
+    const double d2 = dot(d, d);
+    const unsigned last = value_count - 1;
+    if (d2 > out[last])
+      out[last] = d2;
+  }
+};
+
+/// \brief Runs the closing kernel. `reaction` receives 3 doubles per wall; returns the largest
+/// squared displacement since the last build that the next drift will give.
+inline double closeStep(const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                        const ClosingSettings &settings, double *reaction) {
+  double packed[3 * kMaxWalls + 1];
+  ClosingKernel k{(unsigned)(3 * settings.nWalls + 1), ps, cs, walls, settings};
+  Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.n), k, packed);
+  for (int c = 0; c < 3 * settings.nWalls; ++c)
+    reaction[c] = packed[c];
+  return packed[3 * settings.nWalls];
+}
+
+} // namespace icedem
