@@ -65,12 +65,16 @@ inline void computeBondForces(const ParticleState &ps, const BondState &bs, cons
 }
 
 /// \brief Number of intact bond rows (each bond counts twice) (kernel "icedem::count_bonds").
-inline long long countIntactBondRows(const ParticleState &ps, const BondState &bs) {
+/// \brief Intact bond rows of the particles with id in [idBegin, idEnd) (each bond counts twice).
+inline long long countIntactBondRows(const ParticleState &ps, const BondState &bs, int idBegin = 0,
+                                     int idEnd = 2147483647) {
   const int cap = bs.capacity;
   long long total = 0;
   Kokkos::parallel_reduce(
       "icedem::count_bonds", RangePolicy(0, ps.n),
       KOKKOS_LAMBDA(const int i, long long &sum) {
+        if (ps.id(i) < idBegin || ps.id(i) >= idEnd)
+          return;
         for (int s = 0; s < cap; ++s) {
           if (bs.partner(i, s) < 0)
             break;

@@ -69,9 +69,12 @@ struct ClosingKernel {
     }
     if (s.nWalls > 0) {
       const double r = ps.radius(i);
+      const int id = ps.id(i);
       Vec3 fw, tw;
       for (int k = 0; k < s.nWalls; ++k) {
         const Wall wall = walls(k);
+        if (id < wall.idBegin || id >= wall.idEnd)
+          continue;
         const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
         if (c.overlap <= 0.0) {
           store3(cs.wallHistory, i, k, Vec3{});

@@ -20,6 +20,7 @@ struct DiagnosticsKernel {
   using value_type = double[];
   unsigned value_count = 11;
   ParticleState ps;
+  int idBegin, idEnd; ///< the particles reduced: id in [idBegin, idEnd)
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
     for (unsigned k = 0; k < value_count; ++k)
       v[k] = 0.0;
@@ -36,6 +37,8 @@ struct DiagnosticsKernel {
     dst[10] = dst[10] > src[10] ? dst[10] : src[10];
   }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type v) const {
+    if (ps.id(i) < idBegin || ps.id(i) >= idEnd)
+      return;
     const Vec3 x = load3(ps.x, i), vel = load3(ps.v, i), w = load3(ps.w, i);
     const double m = ps.mass(i), I = ps.inertia(i);
     const double v2 = dot(vel, vel);
@@ -58,9 +61,10 @@ struct DiagnosticsKernel {
   }
 };
 
-inline Diagnostics computeDiagnostics(const ParticleState &ps) {
+/// \brief Diagnostics of the particles with id in [idBegin, idEnd) (all by default).
+inline Diagnostics computeDiagnostics(const ParticleState &ps, int idBegin = 0, int idEnd = 2147483647) {
   double r[11];
-  Kokkos::parallel_reduce("icedem::diagnostics", RangePolicy(0, ps.n), DiagnosticsKernel{11, ps}, r);
+  Kokkos::parallel_reduce("icedem::diagnostics", RangePolicy(0, ps.n), DiagnosticsKernel{11, ps, idBegin, idEnd}, r);
   Diagnostics d;
   d.kineticTranslation = r[0];
   d.kineticRotation = r[1];

@@ -125,6 +125,21 @@ TEST(BadInput, InconsistentStiffness) {
   expectRejected(p.string() + " --set ice.youngs_modulus=1e7", {"youngs_modulus", "kn", "exactly one"});
 }
 
+// A batch runs cases side by side in one engine: they must share every law, and hold no wall
+// that reaches across (a plane or cylinder).
+TEST(BadInput, BatchOfDifferentPhysics) {
+  const auto a = writeCase("valid.toml", kValid);
+  const auto b = writeCase("other_mu.toml", std::string(kValid) + "[contact]\nmu_pp = 0.3\n");
+  expectRejected(a.string() + " " + b.string(), {"other_mu.toml", "batch", "same ice, contact"});
+}
+
+TEST(BadInput, BatchWithAPlaneWall) {
+  const auto a = writeCase("valid.toml", kValid);
+  const auto b = writeCase("floor.toml", std::string(kValid) + "[[wall]]\nname = \"floor\"\ntype = \"plane\"\n"
+                                                               "point = [0.0, 0.0, -0.1]\naxis = [0.0, 0.0, 1.0]\n");
+  expectRejected(a.string() + " " + b.string(), {"floor.toml", "wall 'floor'", "batch"});
+}
+
 // Two heavily overlapping spheres fly apart far faster than run.max_speed: the run stops with
 // status 3, names the step and the cause, and keeps what it wrote (summary and loads).
 TEST(UnstableRun, StopsNamingStepAndCause) {

@@ -31,3 +31,31 @@ TEST(HsvaRegression, ShortRunLoadsTheConeAlongPlusX) {
   EXPECT_TRUE(fs::exists(out / "loads.h5"));
   fs::remove_all(out);
 }
+
+// Two cases run as one batch (side by side in one engine) give each the same result as its own
+// run: the scenes never touch, and every particle's gather runs over the same partners in the
+// same order. Asserted to 1e-9 relative (the engine repeats bit for bit; the margin only allows
+// for a different order of the cell grid).
+TEST(Batch, EachCaseAsInItsOwnRun) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_batch_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string shrink = " --set plate.length=0.6 --set plate.width=0.8"
+                             " --set structure.position=[0.922,0.4,0.0] --set run.end_time=0.06";
+  const std::string a = sourceDir() + "/cases/hsva/cone_v380.toml", b = sourceDir() + "/cases/hsva/cone_v100.toml";
+  ASSERT_TRUE(runQuiet(a + shrink, out / "single"));
+  ASSERT_TRUE(runQuiet(a + " " + b + shrink, out / "batch"));
+  const std::string single = readFile(out / "single" / "summary.json");
+  const std::string batched = readFile(out / "batch" / "cone_v380" / "summary.json");
+  const std::string other = readFile(out / "batch" / "cone_v100" / "summary.json");
+  for (const char *key : {"F0_N", "mean_N", "F0_N_z", "std_N", "bonds_intact", "particles", "steps"}) {
+    const double x = jsonNumber(single, key), y = jsonNumber(batched, key);
+    EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << key;
+  }
+  std::printf("batch: F0 %.3f N alone, %.3f N in the batch; the other case (0.1 m/s) %.3f N\n",
+              jsonNumber(single, "F0_N"), jsonNumber(batched, "F0_N"), jsonNumber(other, "F0_N"));
+  EXPECT_EQ(jsonNumber(other, "particles"), jsonNumber(single, "particles"));
+  EXPECT_NE(jsonNumber(other, "F0_N"), jsonNumber(single, "F0_N")); // its own speed
+  EXPECT_TRUE(fs::exists(out / "batch" / "cone_v100" / "loads.h5"));
+  EXPECT_TRUE(fs::exists(out / "batch" / "cone_v100" / "snapshots.xdmf"));
+  fs::remove_all(out);
+}

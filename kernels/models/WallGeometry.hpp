@@ -22,6 +22,7 @@ struct Wall {
   int profilePoints = 0;
   double profileR[kMaxProfilePoints] = {};
   double profileZ[kMaxProfilePoints] = {};
+  int idBegin = 0, idEnd = 2147483647; ///< the wall touches only particles with id in [idBegin, idEnd)
 };
 
 /// \brief Closest-contact of a sphere with a wall: normal from the sphere to the wall,

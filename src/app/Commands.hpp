@@ -10,11 +10,11 @@ namespace icedem {
 enum ExitStatus : int { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUnstable = 3 };
 
 struct RunOptions {
-  std::string casePath;
-  std::string outDir;            ///< empty: runs/<case name>
-  std::vector<std::string> sets; ///< key=value overrides
-  int threads = 0;               ///< 0: the backend's default
-  bool quiet = false;            ///< no progress line
+  std::vector<std::string> casePaths; ///< one case, or several run side by side as one batch
+  std::string outDir;                 ///< empty: runs/<case name>; a batch: DIR/<case name> for each
+  std::vector<std::string> sets;      ///< key=value overrides
+  int threads = 0;                    ///< 0: the backend's default
+  bool quiet = false;                 ///< no progress line
 };
 
 /// \brief Initializes Kokkos (threads as given), runs `icedem run`, finalizes.

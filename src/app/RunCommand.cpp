@@ -13,6 +13,7 @@
 
 #include <Kokkos_Core.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -101,281 +102,500 @@ void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::
 
 } // namespace
 
+namespace {
+
+/// \brief Every law and setting that a batch of cases must share, as text.
+std::string physicsKey(const SimParams &p) {
+  std::ostringstream s;
+  s.precision(17);
+  auto law = [&](const ContactLaw &c) {
+    s << c.kn << ' ' << c.modulus << ' ' << c.ksRatio << ' ' << c.zeta << ' ' << c.mu << ' ';
+  };
+  law(p.particleContact);
+  law(p.wallContact);
+  const BondLaw &b = p.bond;
+  s << b.kn << ' ' << b.modulus << ' ' << b.ksRatio << ' ' << b.lambda << ' ' << b.sigmaB << ' ' << b.tauB << ' '
+    << b.zeta << ' ';
+  s << p.gravity.x << ' ' << p.gravity.y << ' ' << p.gravity.z << ' ' << p.water << ' ';
+  const WaterLaw &w = p.waterLaw;
+  s << w.density << ' ' << w.level << ' ' << w.gravity << ' ' << w.drag << ' ' << w.current.x << ' ' << w.current.y
+    << ' ' << w.current.z << ' ';
+  s << p.driveVelocity.x << ' ' << p.driveVelocity.y << ' ' << p.driveVelocity.z << ' ' << p.skin << ' '
+    << p.sortInterval;
+  return s.str();
+}
+
+/// \brief One case of a run: its scene (placed in the shared engine), its structure, its
+/// records, snapshots and summary. A run holds one case, or several (a batch) side by side.
+struct CaseRun {
+  CaseConfig config;
+  Scene scene;
+  SimParams params;
+  TimeStepBound bound;
+  fs::path out;
+  int firstParticle = 0, nParticles = 0, firstWall = 0;
+  long long totalSteps = 0, recordEvery = 1, snapshotEvery = 0, stepsDone = 0;
+  int structureWall = -1, loader = -1; // global wall indices
+  Vec3 towing;
+  std::unique_ptr<StructureModel> structure;
+  std::vector<LoadColumn> columns;
+  std::ofstream loads;
+  std::unique_ptr<LoadsFile> loadsH5;
+  std::unique_ptr<ThreePointBending> bendingTest;
+  std::vector<double> peakWallForce, peakSphereForce, wallForceSum;
+  long long wallForceSteps = 0;
+  std::vector<double> seriesT, seriesFx, seriesFz, seriesSx; // structure load history for the analysis
+  std::unique_ptr<SnapshotsFile> snapshots;
+  std::string failure;
+  bool done = false;
+  double wallAtDone = 0.0;
+
+  int nSpheres() const { return int(config.spheres.size()); }
+  int nWalls() const { return int(scene.walls.size()); }
+  int idEnd() const { return firstParticle + nParticles; }
+};
+
+/// The y extent of a scene: its particles and its structures (surfaces of revolution).
+std::pair<double, double> sceneExtentY(const Scene &scene) {
+  double lo = 1e300, hi = -1e300;
+  for (const auto &p : scene.particles) {
+    lo = std::min(lo, p.x.y - p.radius);
+    hi = std::max(hi, p.x.y + p.radius);
+  }
+  for (const auto &w : scene.walls) {
+    double r = 0.0;
+    for (int k = 0; k < w.profilePoints; ++k)
+      r = std::max(r, w.profileR[k]);
+    lo = std::min(lo, w.point.y - r);
+    hi = std::max(hi, w.point.y + r);
+  }
+  return {lo, hi};
+}
+
+} // namespace
+
 int runMain(const RunOptions &options, const char *argv0) {
   // Everything about the input is checked before anything is written.
-  CaseConfig config;
+  std::vector<std::unique_ptr<CaseRun>> cases;
   try {
-    if (!fs::exists(options.casePath))
-      throw ConfigError(options.casePath + ": case file not found");
-    config = loadCase(options.casePath, options.sets);
+    if (options.casePaths.empty())
+      throw ConfigError("no case file given");
+    for (const auto &path : options.casePaths) {
+      if (!fs::exists(path))
+        throw ConfigError(path + ": case file not found");
+      auto c = std::make_unique<CaseRun>();
+      c->config = loadCase(path, options.sets);
+      cases.push_back(std::move(c));
+    }
   } catch (const ConfigError &e) {
     std::cerr << "icedem: error: " << e.what() << "\n";
     return kExitBadInput;
   }
+  const bool batch = cases.size() > 1;
   KokkosSession kokkos(options.threads, argv0);
   int status = kExitOk;
   {
-    Scene scene;
+    // Each case's own scene and laws; a batch places the scenes side by side along y, far enough
+    // apart that they never touch, and steps them together with the smallest time step.
+    Scene merged;
     SimParams params;
-    TimeStepBound bound;
     try {
-      scene = buildScene(config);
-      params = buildParams(config, scene, &bound);
+      double yNext = 0.0;
+      for (size_t ci = 0; ci < cases.size(); ++ci) {
+        CaseRun &c = *cases[ci];
+        c.scene = buildScene(c.config);
+        c.params = buildParams(c.config, c.scene, &c.bound);
+        if (ci == 0) {
+          params = c.params;
+        } else {
+          if (physicsKey(c.params) != physicsKey(params))
+            throw ConfigError(c.config.path +
+                              ": a batch needs the same ice, contact, bond, water and run settings in "
+                              "every case (they differ from " +
+                              cases[0]->config.path + ")");
+          params.dt = std::min(params.dt, c.params.dt);
+          params.contactCapacity = std::max(params.contactCapacity, c.params.contactCapacity);
+        }
+        double shift = 0.0;
+        if (batch) {
+          for (size_t k = 0; k < c.scene.walls.size(); ++k)
+            if (c.scene.walls[k].type != WallType::Revolution)
+              throw ConfigError(c.config.path + ": wall '" + c.scene.wallNames[k] +
+                                "' is a plane or cylinder; a batch holds only cases whose walls are structures");
+          double dMax = 0.0;
+          for (const auto &p : c.scene.particles)
+            dMax = std::max(dMax, 2.0 * p.radius);
+          const auto [lo, hi] = sceneExtentY(c.scene);
+          const double gap = std::max(1.0, 10.0 * dMax);
+          shift = ci == 0 ? 0.0 : yNext - lo;
+          yNext = hi + shift + gap;
+        }
+        c.firstParticle = int(merged.particles.size());
+        c.nParticles = int(c.scene.particles.size());
+        c.firstWall = int(merged.walls.size());
+        for (auto p : c.scene.particles) {
+          p.x.y += shift;
+          merged.particles.push_back(p);
+        }
+        for (const auto &b : c.scene.bonds)
+          merged.bonds.push_back({b.i + c.firstParticle, b.j + c.firstParticle});
+        for (size_t k = 0; k < c.scene.walls.size(); ++k) {
+          Wall w = c.scene.walls[k];
+          w.point.y += shift;
+          if (batch) {
+            w.idBegin = c.firstParticle;
+            w.idEnd = c.idEnd();
+          }
+          merged.walls.push_back(w);
+          merged.wallNames.push_back(c.scene.wallNames[k]);
+        }
+        merged.beamExtents = c.scene.beamExtents;
+      }
+      if (int(merged.walls.size()) > kMaxWalls)
+        throw ConfigError("the run has " + std::to_string(merged.walls.size()) + " walls; at most " +
+                          std::to_string(kMaxWalls) + " (fewer cases in one batch)");
     } catch (const ConfigError &e) {
       std::cerr << "icedem: error: " << e.what() << "\n";
       return kExitBadInput;
     }
-    const fs::path out =
-        options.outDir.empty() ? fs::path("runs") / fs::path(config.path).stem() : fs::path(options.outDir);
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec) {
-      std::cerr << "icedem: error: cannot create output folder " << out << ": " << ec.message() << "\n";
-      return kExitError;
+    for (auto &cp : cases) {
+      CaseRun &c = *cp;
+      const fs::path stem = fs::path(c.config.path).stem();
+      c.out = options.outDir.empty() ? fs::path("runs") / stem
+              : batch                ? fs::path(options.outDir) / stem
+                                     : fs::path(options.outDir);
+      std::error_code ec;
+      fs::create_directories(c.out, ec);
+      if (ec) {
+        std::cerr << "icedem: error: cannot create output folder " << c.out << ": " << ec.message() << "\n";
+        return kExitError;
+      }
+      c.totalSteps = (long long)std::ceil(c.config.run.endTime / params.dt - 1e-9);
+      c.recordEvery = std::max(1LL, (long long)std::llround(c.config.run.recordInterval / params.dt));
+      c.snapshotEvery = c.config.run.snapshotInterval > 0
+                            ? std::max(1LL, (long long)std::llround(c.config.run.snapshotInterval / params.dt))
+                            : 0;
+      std::vector<std::pair<std::string, double>> derived = {{"dt", params.dt},
+                                                             {"dt_stable_bound", c.bound.bound},
+                                                             {"dt_bound_stiffness_N_per_m", c.bound.stiffness},
+                                                             {"dt_bound_mass_kg", c.bound.mass},
+                                                             {"skin_m", params.skin},
+                                                             {"steps", double(c.totalSteps)},
+                                                             {"record_every_steps", double(c.recordEvery)},
+                                                             {"particles", double(c.scene.particles.size())},
+                                                             {"bonds", double(c.scene.bonds.size())},
+                                                             {"bond_sigma_b_Pa", params.bond.sigmaB},
+                                                             {"bond_tau_b_Pa", params.bond.tauB},
+                                                             {"bond_damping_ratio", params.bond.zeta},
+                                                             {"contact_zeta_pp", params.particleContact.zeta},
+                                                             {"contact_zeta_wp", params.wallContact.zeta}};
+      if (batch)
+        derived.push_back({"batch_cases", double(cases.size())});
+      std::ofstream(c.out / "case.resolved.toml") << resolvedCaseToml(c.config, derived);
     }
-    const long long totalSteps = (long long)std::ceil(config.run.endTime / params.dt - 1e-9);
-    const long long recordEvery = std::max(1LL, (long long)std::llround(config.run.recordInterval / params.dt));
+    long long runSteps = 0;
+    for (auto &c : cases)
+      runSteps = std::max(runSteps, c->totalSteps);
 
-    {
-      std::ofstream resolved(out / "case.resolved.toml");
-      resolved << resolvedCaseToml(config, {{"dt", params.dt},
-                                            {"dt_stable_bound", bound.bound},
-                                            {"dt_bound_stiffness_N_per_m", bound.stiffness},
-                                            {"dt_bound_mass_kg", bound.mass},
-                                            {"skin_m", params.skin},
-                                            {"steps", double(totalSteps)},
-                                            {"record_every_steps", double(recordEvery)},
-                                            {"particles", double(scene.particles.size())},
-                                            {"bonds", double(scene.bonds.size())},
-                                            {"bond_sigma_b_Pa", params.bond.sigmaB},
-                                            {"bond_tau_b_Pa", params.bond.tauB},
-                                            {"bond_damping_ratio", params.bond.zeta},
-                                            {"contact_zeta_pp", params.particleContact.zeta},
-                                            {"contact_zeta_wp", params.wallContact.zeta}});
+    Simulation sim(params, merged);
+    sim.timers().enabled = cases[0]->config.run.kernelTimers;
+
+    for (auto &cp : cases) {
+      CaseRun &c = *cp;
+      // Structure on its spring-damper, towed or on fixed ground.
+      for (int k = 0; k < c.nWalls(); ++k) {
+        if (c.scene.wallNames[k] == "structure")
+          c.structureWall = c.firstWall + k;
+        if (c.scene.wallNames[k] == "loader")
+          c.loader = c.firstWall + k;
+      }
+      const StructureConfig &sc = c.config.structure;
+      c.towing = sc.motion == "towed" ? Vec3{sc.velocity[0], sc.velocity[1], sc.velocity[2]} : Vec3{};
+      c.structure = std::make_unique<StructureModel>(
+          StructureModel::singleMass(sc.mass, sc.dampingRatio, sc.stiffness, params.dt));
+
+      // Columns of every record, shared by loads.csv and loads.h5.
+      c.columns = {{"time_s", "s"},
+                   {"step", "1"},
+                   {"kinetic_energy_J", "J"},
+                   {"max_speed_m_per_s", "m/s"},
+                   {"bonds_intact", "1"}};
+      for (const auto &name : c.scene.wallNames)
+        for (const char *q : {"_Fx_N", "_Fy_N", "_Fz_N"})
+          c.columns.push_back({name + q, "N"});
+      if (c.structureWall >= 0) {
+        c.columns.push_back({"structure_support_Fx_N", "N"});
+        c.columns.push_back({"structure_support_Fy_N", "N"});
+        for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
+          c.columns.push_back({std::string("structure_") + q +
+                                   (q[0] == 'u'   ? "_m"
+                                    : q[0] == 'v' ? "_m_per_s"
+                                                  : "_m_per_s2"),
+                               q[0] == 'u'   ? "m"
+                               : q[0] == 'v' ? "m/s"
+                                             : "m/s^2"});
+      }
+      // Every [[sphere]] is probed: they are the last particles of the case's scene.
+      for (int k = 0; k < c.nSpheres(); ++k)
+        for (const char *q : {"x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "Fx_N", "Fy_N", "Fz_N"})
+          c.columns.push_back({"sphere" + std::to_string(k) + "_" + q, q[0] == 'F' ? "N" : q[0] == 'v' ? "m/s" : "m"});
+      if (c.config.bending.present)
+        c.columns.push_back({"loader_displacement_m", "m"});
+      c.loads.open(c.out / "loads.csv");
+      for (size_t k = 0; k < c.columns.size(); ++k)
+        c.loads << (k ? "," : "") << c.columns[k].name;
+      c.loads << "\n";
+      c.loads.precision(10);
+      c.loadsH5 = std::make_unique<LoadsFile>((c.out / "loads.h5").string(), c.columns);
+      c.bendingTest = std::make_unique<ThreePointBending>(c.config.bending.span, c.scene.beamExtents.y,
+                                                          c.scene.beamExtents.z, c.config.bending.stopDrop);
+      c.peakWallForce.assign(c.nWalls(), 0.0);
+      c.peakSphereForce.assign(c.nSpheres(), 0.0);
+      c.wallForceSum.assign(3 * c.nWalls(), 0.0);
     }
 
-    Simulation sim(params, scene);
-    sim.timers().enabled = config.run.kernelTimers;
-
-    // Structure on its spring-damper, towed or on fixed ground.
-    int structureWall = -1, loader = -1;
-    for (size_t k = 0; k < scene.wallNames.size(); ++k) {
-      if (scene.wallNames[k] == "structure")
-        structureWall = int(k);
-      if (scene.wallNames[k] == "loader")
-        loader = int(k);
-    }
-    const StructureConfig &sc = config.structure;
-    const Vec3 towing = sc.motion == "towed" ? Vec3{sc.velocity[0], sc.velocity[1], sc.velocity[2]} : Vec3{};
-    StructureModel structure = StructureModel::singleMass(sc.mass, sc.dampingRatio, sc.stiffness, params.dt);
-    auto moveStructure = [&] {
-      const Eigen::Vector3d u = structure.displacement(), du = structure.velocity();
-      sim.setWallMotion(structureWall, sim.time() * towing + Vec3{u[0], u[1], u[2]},
-                        towing + Vec3{du[0], du[1], du[2]});
+    auto moveStructure = [&](CaseRun &c) {
+      const Eigen::Vector3d u = c.structure->displacement(), du = c.structure->velocity();
+      sim.setWallMotion(c.structureWall, sim.time() * c.towing + Vec3{u[0], u[1], u[2]},
+                        c.towing + Vec3{du[0], du[1], du[2]});
     };
-    if (structureWall >= 0)
-      moveStructure();
+    for (auto &c : cases)
+      if (c->structureWall >= 0)
+        moveStructure(*c);
 
-    // Columns of every record, shared by loads.csv and loads.h5.
-    std::vector<LoadColumn> columns = {
-        {"time_s", "s"}, {"step", "1"}, {"kinetic_energy_J", "J"}, {"max_speed_m_per_s", "m/s"}, {"bonds_intact", "1"}};
-    for (const auto &name : scene.wallNames)
-      for (const char *c : {"_Fx_N", "_Fy_N", "_Fz_N"})
-        columns.push_back({name + c, "N"});
-    if (structureWall >= 0)
-      for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
-        columns.push_back({std::string("structure_") + q +
-                               (q[0] == 'u'   ? "_m"
-                                : q[0] == 'v' ? "_m_per_s"
-                                              : "_m_per_s2"),
-                           q[0] == 'u'   ? "m"
-                           : q[0] == 'v' ? "m/s"
-                                         : "m/s^2"});
-    // Every [[sphere]] is probed: they are the last particles of the scene.
-    const int nSpheres = int(config.spheres.size());
-    const int firstSphere = int(scene.particles.size()) - nSpheres;
-    for (int k = 0; k < nSpheres; ++k)
-      for (const char *q : {"x_m", "y_m", "z_m", "vx_m_per_s", "vy_m_per_s", "vz_m_per_s", "Fx_N", "Fy_N", "Fz_N"})
-        columns.push_back({"sphere" + std::to_string(k) + "_" + q, q[0] == 'F' ? "N" : q[0] == 'v' ? "m/s" : "m"});
-    const bool bending = config.bending.present;
-    if (bending)
-      columns.push_back({"loader_displacement_m", "m"});
-
-    std::ofstream loads(out / "loads.csv");
-    for (size_t c = 0; c < columns.size(); ++c)
-      loads << (c ? "," : "") << columns[c].name;
-    loads << "\n";
-    loads.precision(10);
-    LoadsFile loadsH5((out / "loads.h5").string(), columns);
-
-    ThreePointBending bendingTest(config.bending.span, scene.beamExtents.y, scene.beamExtents.z,
-                                  config.bending.stopDrop);
-    std::vector<double> peakWallForce(scene.walls.size(), 0.0), peakSphereForce(nSpheres, 0.0);
-    std::vector<double> seriesT, seriesFx, seriesFz; // structure load history for the analysis
-    auto record = [&](const Diagnostics &d) {
+    // Wall forces are recorded as the mean over the steps since the previous record (a boxcar
+    // over the record interval), so that a record does not depend on which step it samples.
+    auto accumulateWallForces = [&](CaseRun &c) {
+      const auto &all = sim.wallForces();
+      const double *wf = all.data() + 3 * c.firstWall;
+      for (int k = 0; k < c.nWalls(); ++k) {
+        for (int q = 0; q < 3; ++q)
+          c.wallForceSum[3 * k + q] += wf[3 * k + q];
+        c.peakWallForce[k] =
+            std::max(c.peakWallForce[k],
+                     std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] + wf[3 * k + 2] * wf[3 * k + 2]));
+      }
+      ++c.wallForceSteps;
+    };
+    auto record = [&](CaseRun &c, const Diagnostics &d) {
       std::vector<double> row = {sim.time(), double(sim.steps()), d.kineticTranslation + d.kineticRotation, d.maxSpeed,
-                                 double(sim.intactBonds())};
-      const auto &wf = sim.wallForces();
-      for (size_t k = 0; k < scene.walls.size(); ++k) {
+                                 double(sim.intactBonds(c.firstParticle, c.idEnd()))};
+      std::vector<double> wf(sim.wallForces().begin() + 3 * c.firstWall,
+                             sim.wallForces().begin() + 3 * (c.firstWall + c.nWalls()));
+      if (c.wallForceSteps > 0)
+        for (size_t q = 0; q < wf.size(); ++q)
+          wf[q] = c.wallForceSum[q] / double(c.wallForceSteps);
+      std::fill(c.wallForceSum.begin(), c.wallForceSum.end(), 0.0);
+      c.wallForceSteps = 0;
+      for (int k = 0; k < c.nWalls(); ++k)
         row.insert(row.end(), {wf[3 * k], wf[3 * k + 1], wf[3 * k + 2]});
-        peakWallForce[k] = std::max(peakWallForce[k], std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] +
-                                                                wf[3 * k + 2] * wf[3 * k + 2]));
-      }
-      if (structureWall >= 0) {
-        const Eigen::Vector3d u = structure.displacement(), v = structure.velocity(), a = structure.acceleration();
+      if (c.structureWall >= 0) {
+        const int k = c.structureWall - c.firstWall;
+        const Eigen::Vector3d support = c.structure->supportForce();
+        row.insert(row.end(), {support[0], support[1]});
+        const Eigen::Vector3d u = c.structure->displacement(), v = c.structure->velocity(),
+                              a = c.structure->acceleration();
         row.insert(row.end(), {u[0], u[1], v[0], v[1], a[0], a[1]});
-        seriesT.push_back(sim.time());
-        seriesFx.push_back(wf[3 * structureWall]);
-        seriesFz.push_back(wf[3 * structureWall + 2]);
+        c.seriesT.push_back(sim.time());
+        c.seriesFx.push_back(wf[3 * k]);
+        c.seriesFz.push_back(wf[3 * k + 2]);
+        c.seriesSx.push_back(support[0]);
       }
-      for (int k = 0; k < nSpheres; ++k) {
+      const int firstSphere = c.idEnd() - c.nSpheres();
+      for (int k = 0; k < c.nSpheres(); ++k) {
         const Simulation::ProbeState ps = sim.probe(firstSphere + k);
         row.insert(row.end(), {ps.x.x, ps.x.y, ps.x.z, ps.v.x, ps.v.y, ps.v.z, ps.f.x, ps.f.y, ps.f.z});
-        peakSphereForce[k] = std::max(peakSphereForce[k], norm(ps.f));
+        c.peakSphereForce[k] = std::max(c.peakSphereForce[k], norm(ps.f));
       }
-      if (bending) {
-        const double displacement = config.bending.speed * sim.time();
+      if (c.config.bending.present) {
+        const double displacement = c.config.bending.speed * sim.time();
         row.push_back(displacement);
-        bendingTest.add(displacement, wf[3 * loader + 2], sim.bondCountInitial() - sim.intactBonds());
+        const int k = c.loader - c.firstWall;
+        c.bendingTest->add(displacement, wf[3 * k + 2],
+                           (long long)c.scene.bonds.size() - sim.intactBonds(c.firstParticle, c.idEnd()));
       }
-      for (size_t c = 0; c < row.size(); ++c)
-        loads << (c ? "," : "") << row[c];
-      loads << "\n";
-      loadsH5.append(row);
+      for (size_t q = 0; q < row.size(); ++q)
+        c.loads << (q ? "," : "") << row[q];
+      c.loads << "\n";
+      c.loadsH5->append(row);
     };
-
-    // Snapshots for ParaView: positions, velocities, radii, intact bonds, fragments.
-    std::unique_ptr<SnapshotsFile> snapshots;
-    const long long snapshotEvery =
-        config.run.snapshotInterval > 0
-            ? std::max(1LL, (long long)std::llround(config.run.snapshotInterval / params.dt))
-            : 0;
-    auto snapshot = [&] {
-      if (!snapshots)
-        snapshots = std::make_unique<SnapshotsFile>((out / "snapshots.h5").string(), (out / "snapshots.xdmf").string());
+    // Snapshots for ParaView: positions, velocities, radii, intact bonds, fragments (the case's
+    // own particles, in its own coordinates and ids).
+    auto snapshot = [&](const std::vector<CaseRun *> &due) {
+      if (due.empty())
+        return;
       const HostParticles h = sim.hostParticles(true);
-      SnapshotData d;
-      d.time = sim.time();
-      for (size_t i = 0; i < h.x.size(); ++i) {
-        d.position.insert(d.position.end(), {h.x[i].x, h.x[i].y, h.x[i].z});
-        d.velocity.insert(d.velocity.end(), {h.v[i].x, h.v[i].y, h.v[i].z});
-        d.radius.push_back(h.radius[i]);
-        d.intactBonds.push_back(h.intactBonds[i]);
-        d.fragment.push_back(h.fragment[i]);
+      for (CaseRun *c : due) {
+        if (!c->snapshots)
+          c->snapshots =
+              std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(), (c->out / "snapshots.xdmf").string());
+        const double shift =
+            merged.particles.empty() ? 0.0 : merged.particles[c->firstParticle].x.y - c->scene.particles[0].x.y;
+        SnapshotData d;
+        d.time = sim.time();
+        for (int i = c->firstParticle; i < c->idEnd(); ++i) {
+          d.position.insert(d.position.end(), {h.x[i].x, h.x[i].y - shift, h.x[i].z});
+          d.velocity.insert(d.velocity.end(), {h.v[i].x, h.v[i].y, h.v[i].z});
+          d.radius.push_back(h.radius[i]);
+          d.intactBonds.push_back(h.intactBonds[i]);
+          d.fragment.push_back(h.fragment[i] - c->firstParticle);
+        }
+        c->snapshots->write(d);
       }
-      snapshots->write(d);
     };
-    if (snapshotEvery > 0)
-      snapshot();
+    {
+      std::vector<CaseRun *> due;
+      for (auto &c : cases)
+        if (c->snapshotEvery > 0)
+          due.push_back(c.get());
+      snapshot(due);
+    }
 
-    std::string failure;
-    Progress progress(config.run.progressInterval, options.quiet);
+    Progress progress(cases[0]->config.run.progressInterval, options.quiet);
     const auto start = std::chrono::steady_clock::now();
     auto wallSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-    record(sim.diagnostics());
-    while (sim.steps() < totalSteps) {
+    for (auto &c : cases)
+      record(*c, sim.diagnostics(c->firstParticle, c->idEnd()));
+    bool stop = false;
+    while (sim.steps() < runSteps && !stop) {
       sim.step();
-      if (structureWall >= 0) {
-        const auto &wf = sim.wallForces();
-        structure.step(Eigen::Vector3d(wf[3 * structureWall], wf[3 * structureWall + 1], wf[3 * structureWall + 2]));
-        moveStructure();
-      }
-      if (sim.steps() % recordEvery == 0 || sim.steps() == totalSteps) {
-        const Diagnostics d = sim.diagnostics();
-        if (d.nonFinite) {
-          std::ostringstream s;
-          s << "step " << sim.steps() << " (t = " << sim.time() << " s): non-finite position or velocity (NaN/Inf); "
-            << "the time step " << params.dt << " s is likely too large for the stiffness, or the input is degenerate";
-          failure = s.str();
-        } else if (d.maxSpeed > config.run.maxSpeed) {
-          std::ostringstream s;
-          s << "step " << sim.steps() << " (t = " << sim.time() << " s): particle " << d.fastestId << " moves at "
-            << d.maxSpeed << " m/s, above run.max_speed = " << config.run.maxSpeed
-            << " m/s: runaway kinetic energy (unstable integration or overlapping input)";
-          failure = s.str();
+      std::vector<CaseRun *> snapshotsDue;
+      bool allDone = true;
+      for (auto &cp : cases) {
+        CaseRun &c = *cp;
+        if (c.done)
+          continue;
+        accumulateWallForces(c);
+        if (c.structureWall >= 0) {
+          const double *wf = sim.wallForces().data() + 3 * c.structureWall;
+          c.structure->step(Eigen::Vector3d(wf[0], wf[1], wf[2]));
+          moveStructure(c);
         }
-        record(d);
-        if (!failure.empty())
-          break;
-        if (bending && bendingTest.failed())
-          break; // the beam has failed: the curve is complete
+        c.stepsDone = sim.steps();
+        if (sim.steps() % c.recordEvery == 0 || sim.steps() == c.totalSteps) {
+          const Diagnostics d = sim.diagnostics(c.firstParticle, c.idEnd());
+          if (d.nonFinite) {
+            std::ostringstream s;
+            s << "step " << sim.steps() << " (t = " << sim.time() << " s): non-finite position or velocity (NaN/Inf); "
+              << "the time step " << params.dt
+              << " s is likely too large for the stiffness, or the input is degenerate";
+            c.failure = s.str();
+          } else if (d.maxSpeed > c.config.run.maxSpeed) {
+            std::ostringstream s;
+            s << "step " << sim.steps() << " (t = " << sim.time() << " s): particle " << d.fastestId - c.firstParticle
+              << " moves at " << d.maxSpeed << " m/s, above run.max_speed = " << c.config.run.maxSpeed
+              << " m/s: runaway kinetic energy (unstable integration or overlapping input)";
+            c.failure = s.str();
+          }
+          record(c, d);
+          if (!c.failure.empty())
+            stop = true; // a blown-up case would spoil the shared cell grid: stop the run
+          if (c.config.bending.present && c.bendingTest->failed())
+            c.done = true; // the beam has failed: the curve is complete
+        }
+        if (c.snapshotEvery > 0 && sim.steps() % c.snapshotEvery == 0)
+          snapshotsDue.push_back(&c);
+        if (sim.steps() >= c.totalSteps)
+          c.done = true;
+        if (c.done)
+          c.wallAtDone = wallSeconds();
+        allDone = allDone && c.done;
       }
-      if (snapshotEvery > 0 && sim.steps() % snapshotEvery == 0)
-        snapshot();
+      snapshot(snapshotsDue);
+      if (allDone)
+        break;
       const double wall = wallSeconds();
       if (progress.due(wall))
-        progress.print(wall, sim.time(), config.run.endTime, sim.steps(), totalSteps,
+        progress.print(wall, sim.time(), double(runSteps) * params.dt, sim.steps(), runSteps,
                        double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-9), sim.intactBonds(),
                        sim.bondCountInitial());
     }
     Kokkos::fence();
     const double wall = wallSeconds();
     progress.finish();
-    loads.close();
-    loadsH5.flush();
 
     JsonObject kernels;
     for (const auto &[label, seconds] : sim.timers().seconds())
       kernels.add(label, seconds);
-    JsonObject walls;
-    for (size_t k = 0; k < scene.walls.size(); ++k)
-      walls.add(scene.wallNames[k] + "_peak_force_N", peakWallForce[k]);
-    JsonObject spheres;
-    for (int k = 0; k < nSpheres; ++k)
-      spheres.add("sphere" + std::to_string(k) + "_peak_contact_force_N", peakSphereForce[k]);
-    JsonObject summary;
-    summary.add("status", failure.empty() ? "completed" : "unstable")
-        .add("message", failure)
-        .add("case", config.path)
-        .add("title", config.title)
-        .add("backend", backendName())
-        .add("threads", backendThreads())
-        .add("particles", sim.particleCount())
-        .add("bonds_initial", sim.bondCountInitial())
-        .add("bonds_intact", sim.intactBonds())
-        .add("steps", sim.steps())
-        .add("dt_s", params.dt)
-        .add("simulated_time_s", sim.time())
-        .add("wall_time_s", wall)
-        .add("particle_steps_per_s", double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12))
-        .add("contact_rebuilds", sim.contactRebuilds())
-        .add("sorts", sim.sorts())
-        .add("walls", walls)
-        .add("spheres", spheres)
-        .add("kernel_seconds", kernels);
-    if (structureWall >= 0) {
-      addLoadStatistics(summary, analyzeLoad(seriesT, seriesFx), "");
-      addLoadStatistics(summary, analyzeLoad(seriesT, seriesFz), "_z");
+    const double runRate = double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12);
+    for (auto &cp : cases) {
+      CaseRun &c = *cp;
+      c.loads.close();
+      c.loadsH5->flush();
+      JsonObject walls;
+      for (int k = 0; k < c.nWalls(); ++k)
+        walls.add(c.scene.wallNames[k] + "_peak_force_N", c.peakWallForce[k]);
+      JsonObject spheres;
+      for (int k = 0; k < c.nSpheres(); ++k)
+        spheres.add("sphere" + std::to_string(k) + "_peak_contact_force_N", c.peakSphereForce[k]);
+      std::string caseStatus = "completed", message = c.failure;
+      if (!c.failure.empty())
+        caseStatus = "unstable";
+      else if (stop && !c.done) {
+        caseStatus = "stopped";
+        message = "another case of the batch went unstable";
+      }
+      const long long steps = c.done ? std::min(c.stepsDone, c.totalSteps) : sim.steps();
+      JsonObject summary;
+      summary.add("status", caseStatus)
+          .add("message", message)
+          .add("case", c.config.path)
+          .add("title", c.config.title)
+          .add("backend", backendName())
+          .add("threads", backendThreads())
+          .add("particles", c.nParticles)
+          .add("bonds_initial", (long long)c.scene.bonds.size())
+          .add("bonds_intact", sim.intactBonds(c.firstParticle, c.idEnd()))
+          .add("steps", steps)
+          .add("dt_s", params.dt)
+          .add("simulated_time_s", double(steps) * params.dt)
+          .add("wall_time_s", wall)
+          .add("particle_steps_per_s", runRate)
+          .add("contact_rebuilds", sim.contactRebuilds())
+          .add("sorts", sim.sorts())
+          .add("walls", walls)
+          .add("spheres", spheres)
+          .add("kernel_seconds", kernels);
+      if (batch) {
+        std::ostringstream names;
+        for (size_t k = 0; k < cases.size(); ++k)
+          names << (k ? ", " : "") << cases[k]->config.path;
+        summary.add("batch_cases", names.str()).add("batch_particles", sim.particleCount());
+      }
+      if (c.structureWall >= 0) {
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFx), "");
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFz), "_z");
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesSx), "_support");
+      }
+      if (c.config.bending.present) {
+        const BendingResult br = c.bendingTest->result();
+        summary.add("beam_failed", br.failed)
+            .add("peak_force_N", br.peakForce)
+            .add("displacement_at_peak_m", br.displacementAtPeak)
+            .add("flexural_strength_Pa", br.strength)
+            .add("elastic_slope_N_per_m", br.slope)
+            .add("section_width_m", c.scene.beamExtents.y)
+            .add("section_height_m", c.scene.beamExtents.z)
+            .add("span_m", c.config.bending.span)
+            .add("bond_sigma_b_Pa", params.bond.sigmaB)
+            .add("diameter_m", c.config.ice.diameter)
+            .add("packing", c.config.beam.packing);
+        if (c.config.bond.salinity >= 0)
+          summary.add("salinity_ppt", c.config.bond.salinity)
+              .add("temperature_C", c.config.bond.temperature)
+              .add("brine_volume", brineVolumeFraction(c.config.bond.salinity, c.config.bond.temperature));
+      }
+      std::ofstream(c.out / "summary.json") << summary.str() << "\n";
+      if (!c.failure.empty()) {
+        std::cerr << "icedem: run stopped: " << c.failure << "\n"
+                  << "icedem: what was written so far is in " << c.out << "\n";
+        status = kExitUnstable;
+      }
     }
-    if (bending) {
-      const BendingResult br = bendingTest.result();
-      summary.add("beam_failed", br.failed)
-          .add("peak_force_N", br.peakForce)
-          .add("displacement_at_peak_m", br.displacementAtPeak)
-          .add("flexural_strength_Pa", br.strength)
-          .add("elastic_slope_N_per_m", br.slope)
-          .add("section_width_m", scene.beamExtents.y)
-          .add("section_height_m", scene.beamExtents.z)
-          .add("span_m", config.bending.span)
-          .add("bond_sigma_b_Pa", params.bond.sigmaB)
-          .add("diameter_m", config.ice.diameter)
-          .add("packing", config.beam.packing);
-      if (config.bond.salinity >= 0)
-        summary.add("salinity_ppt", config.bond.salinity)
-            .add("temperature_C", config.bond.temperature)
-            .add("brine_volume", brineVolumeFraction(config.bond.salinity, config.bond.temperature));
-    }
-    std::ofstream(out / "summary.json") << summary.str() << "\n";
-    if (!failure.empty()) {
-      std::cerr << "icedem: run stopped: " << failure << "\n"
-                << "icedem: what was written so far is in " << out << "\n";
-      status = kExitUnstable;
-    } else if (!options.quiet) {
+    if (status == kExitOk && !options.quiet)
       std::fprintf(stderr, "icedem: %lld steps of %d particles in %.2f s (%.3g particle-steps/s, %s, %d threads); %s\n",
-                   sim.steps(), sim.particleCount(), wall,
-                   double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12), backendName().c_str(),
-                   backendThreads(), (out / "summary.json").c_str());
-    }
+                   sim.steps(), sim.particleCount(), wall, runRate, backendName().c_str(), backendThreads(),
+                   batch ? "a summary.json in each case folder" : (cases[0]->out / "summary.json").c_str());
   }
   return status;
 }
@@ -383,11 +603,17 @@ int runMain(const RunOptions &options, const char *argv0) {
 int analyzeMain(const std::string &path) {
   try {
     const auto t = readLoadColumn(path, "time_s");
+    const std::vector<std::string> names = loadColumnNames(path);
+    auto hasLoadColumn = [&](const std::string &, const std::string &c) {
+      return std::find(names.begin(), names.end(), c) != names.end();
+    };
     JsonObject out;
     out.add("file", path);
-    for (const auto &[column, suffix] :
-         {std::pair<std::string, std::string>{"structure_Fx_N", ""}, {"structure_Fz_N", "_z"}})
-      addLoadStatistics(out, analyzeLoad(t, readLoadColumn(path, column)), suffix);
+    for (const auto &[column, suffix] : {std::pair<std::string, std::string>{"structure_Fx_N", ""},
+                                         {"structure_Fz_N", "_z"},
+                                         {"structure_support_Fx_N", "_support"}})
+      if (hasLoadColumn(path, column))
+        addLoadStatistics(out, analyzeLoad(t, readLoadColumn(path, column)), suffix);
     std::cout << out.str() << "\n";
   } catch (const std::exception &e) {
     std::cerr << "icedem: error: " << e.what() << "\n";

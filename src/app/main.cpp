@@ -11,7 +11,8 @@ int main(int argc, char **argv) {
   app.require_subcommand(1);
   icedem::RunOptions run;
   auto *runCmd = app.add_subcommand("run", "run a case");
-  runCmd->add_option("case", run.casePath, "case file (TOML)")->required();
+  runCmd->add_option("cases", run.casePaths, "case file (TOML); several: one batch, run side by side on one device")
+      ->required();
   runCmd->add_option("-o,--output", run.outDir, "output folder (default: runs/<case name>)");
   runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

@@ -24,7 +24,7 @@ struct RunConfig {
   double recordInterval = 1e-3;  ///< simulated time between load records [s]
   double progressInterval = 2.0; ///< wall time between progress lines [s]
   double snapshotInterval = 0.0; ///< simulated time between particle snapshots [s]; 0: none
-  bool kernelTimers = true;      ///< time each labelled kernel (a device fence after each)
+  bool kernelTimers = false;     ///< time each labelled kernel (a device fence after each)
   double maxSpeed = 100.0;       ///< a particle faster than this stops the run [m/s]
   Array3 gravity{0.0, 0.0, -9.81};
 };

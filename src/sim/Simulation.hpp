@@ -56,6 +56,10 @@ public:
   int particleCount() const { return particles_.n; }
   long long bondCountInitial() const { return bondsInitial_; }
   long long intactBonds() const { return countIntactBondRows(particles_, bonds_) / 2; }
+  /// Intact bonds of the particles with id in [idBegin, idEnd) (bonds that leave the range count half).
+  long long intactBonds(int idBegin, int idEnd) const {
+    return countIntactBondRows(particles_, bonds_, idBegin, idEnd) / 2;
+  }
   const SimParams &params() const { return params_; }
 
   /// Moves wall k from now on as given (offset from its reference point, velocity): a structure
@@ -64,6 +68,7 @@ public:
   /// Force on each wall from the particles at the last step (3 per wall).
   const std::vector<double> &wallForces() const { return wallForce_; }
   Diagnostics diagnostics() const { return computeDiagnostics(particles_); }
+  Diagnostics diagnostics(int idBegin, int idEnd) const { return computeDiagnostics(particles_, idBegin, idEnd); }
   double potentialEnergy() const {
     return computePotentialEnergy(particles_, bonds_, contacts_, params_.bond, params_.particleContact);
   }

@@ -23,6 +23,9 @@ public:
   Eigen::Vector3d displacement() const { return B_.transpose() * q_; }
   Eigen::Vector3d velocity() const { return B_.transpose() * v_; }
   Eigen::Vector3d acceleration() const { return B_.transpose() * a_; }
+  /// Force that the springs and dampers carry to the ground or carriage, B^T (C q' + K q): for
+  /// the single mass, what a dynamometer between carriage and model measures.
+  Eigen::Vector3d supportForce() const { return B_.transpose() * (C_ * v_ + K_ * q_); }
   const Eigen::VectorXd &q() const { return q_; }
   void setState(const Eigen::VectorXd &q, const Eigen::VectorXd &v);
 
