@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <cmath>
 
 using namespace icedem;
@@ -141,4 +143,40 @@ TEST(RevolutionContact, CombinedConeNeck) {
   // At the widest section (junction), radially outside by 8 mm: the nearest point is the rim.
   k = wallContact(w, Vec3{}, Vec3{Rj + 0.008, 0, -0.1}, r);
   EXPECT_NEAR(k.overlap, r - 0.008, 1e-12);
+}
+
+// The bounding-cylinder rejection of a surface of revolution changes no contact: on random
+// sphere centres around a combined cone (inside, near and far), the contact with bounds equals
+// the one without, bit for bit, and some of the centres touch.
+TEST(RevolutionContact, BoundingCylinderRejectsOnlyNonContacts) {
+  StructureConfig c;
+  c.shape = "combined_cone";
+  c.waterlineDiameter = 0.6;
+  c.columnDiameter = 0.2;
+  c.upwardAngle = 60.0;
+  c.downwardAngle = 45.0;
+  c.junction = -0.1;
+  c.top = 1.0;
+  c.bottom = -1.0;
+  const Wall plain = revolution(c);
+  Wall bounded = plain;
+  setRevolutionBounds(bounded);
+  ASSERT_GE(bounded.boundRadius, 0.3);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.5, 1.5);
+  int touching = 0;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 x{u(rng), u(rng), u(rng)};
+    const double r = 0.05;
+    const WallContact a = wallContact(plain, Vec3{}, x, r), b = wallContact(bounded, Vec3{}, x, r);
+    const bool ta = a.overlap > 0.0, tb = b.overlap > 0.0;
+    ASSERT_EQ(ta, tb) << x.x << " " << x.y << " " << x.z;
+    if (ta) {
+      ++touching;
+      EXPECT_EQ(a.overlap, b.overlap);
+      EXPECT_EQ(a.normal.x, b.normal.x);
+      EXPECT_EQ(a.normal.z, b.normal.z);
+    }
+  }
+  EXPECT_GT(touching, 100);
 }

@@ -23,7 +23,24 @@ struct Wall {
   double profileR[kMaxProfilePoints] = {};
   double profileZ[kMaxProfilePoints] = {};
   int idBegin = 0, idEnd = 2147483647; ///< the wall touches only particles with id in [idBegin, idEnd)
+  /// Bounding cylinder of a surface of revolution (radius, axial range), for a quick rejection;
+  /// boundRadius < 0: none. Set by setRevolutionBounds.
+  double boundRadius = -1.0, boundLo = 0.0, boundHi = 0.0;
 };
+
+/// \brief Fills the bounding cylinder of a surface of revolution from its profile.
+inline void setRevolutionBounds(Wall &w) {
+  if (w.type != WallType::Revolution || w.profilePoints < 1)
+    return;
+  w.boundRadius = 0.0;
+  w.boundLo = 1e300;
+  w.boundHi = -1e300;
+  for (int k = 0; k < w.profilePoints; ++k) {
+    w.boundRadius = w.profileR[k] > w.boundRadius ? w.profileR[k] : w.boundRadius;
+    w.boundLo = w.profileZ[k] < w.boundLo ? w.profileZ[k] : w.boundLo;
+    w.boundHi = w.profileZ[k] > w.boundHi ? w.profileZ[k] : w.boundHi;
+  }
+}
 
 /// \brief Closest-contact of a sphere with a wall: normal from the sphere to the wall,
 /// overlap (> 0 when touching) and lever (centre to contact point).
@@ -41,6 +58,11 @@ KOKKOS_INLINE_FUNCTION WallContact revolutionContact(const Wall &w, const Vec3 &
   WallContact c;
   const double h = dot(q, w.axis);
   Vec3 radial = q - h * w.axis;
+  if (w.boundRadius >= 0.0) { // beyond the bounding cylinder by more than r: no contact
+    const double reach = w.boundRadius + r;
+    if (h < w.boundLo - r || h > w.boundHi + r || dot(radial, radial) > reach * reach)
+      return c;
+  }
   const double rho = norm(radial);
   Vec3 er;
   if (rho > 0.0) {

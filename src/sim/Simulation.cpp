@@ -117,6 +117,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   for (int k = 0; k < nWalls_; ++k) {
     Wall wall = scene.walls[k];
     wall.axis = (1.0 / norm(wall.axis)) * wall.axis;
+    setRevolutionBounds(wall);
     wh(k) = wall;
     wallVelocity_.push_back(wall.velocity);
   }
