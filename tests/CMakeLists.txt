@@ -14,7 +14,8 @@ add_executable(icedem_tests
   StructureTest.cpp
   WaterTest.cpp
   HsvaTest.cpp
-  LoadAnalysisTest.cpp)
+  LoadAnalysisTest.cpp
+  RestartTest.cpp)
 target_link_libraries(icedem_tests PRIVATE icedem_core GTest::gtest)
 target_compile_definitions(icedem_tests PRIVATE
   ICEDEM_BINARY="$<TARGET_FILE:icedem>"

@@ -7,12 +7,13 @@
 namespace icedem {
 
 /// \brief Exit statuses of the CLI.
-enum ExitStatus : int { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUnstable = 3 };
+enum ExitStatus : int { kExitOk = 0, kExitError = 1, kExitBadInput = 2, kExitUnstable = 3, kExitInterrupted = 4 };
 
 struct RunOptions {
   std::vector<std::string> casePaths; ///< one case, or several run side by side as one batch
   std::string outDir;                 ///< empty: runs/<case name>; a batch: DIR/<case name> for each
   std::vector<std::string> sets;      ///< key=value overrides
+  std::string restartDir; ///< continue the run in this folder from its checkpoint.h5
   int threads = 0;                    ///< 0: the backend's default
   bool quiet = false;                 ///< no progress line
 };

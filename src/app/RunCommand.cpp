@@ -3,6 +3,7 @@
 #include "../analysis/ThreePointBending.hpp"
 #include "../config/CaseConfig.hpp"
 #include "../geometry/Builders.hpp"
+#include "../io/Checkpoint.hpp"
 #include "../io/Json.hpp"
 #include "../io/LoadsFile.hpp"
 #include "../io/SnapshotsFile.hpp"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -104,6 +106,26 @@ void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::
 
 namespace {
 
+/// Set by SIGINT/SIGTERM: the run writes a checkpoint after the current step and stops.
+volatile std::sig_atomic_t gStopRequested = 0;
+extern "C" void requestStop(int) { gStopRequested = 1; }
+
+/// SIGINT and SIGTERM handlers for the duration of a run.
+struct StopSignals {
+  void (*oldInt)(int), (*oldTerm)(int);
+  StopSignals() {
+    gStopRequested = 0;
+    oldInt = std::signal(SIGINT, requestStop);
+    oldTerm = std::signal(SIGTERM, requestStop);
+  }
+  ~StopSignals() {
+    std::signal(SIGINT, oldInt);
+    std::signal(SIGTERM, oldTerm);
+  }
+};
+
+constexpr const char *kCheckpointFormat = "icedem checkpoint 1";
+
 /// \brief Every law and setting that a batch of cases must share, as text.
 std::string physicsKey(const SimParams &p) {
   std::ostringstream s;
@@ -149,6 +171,8 @@ struct CaseRun {
   std::string failure;
   bool done = false;
   double wallAtDone = 0.0;
+  std::string casePath; ///< the case file as given (a restart reads the resolved copy)
+  fs::path relDir;      ///< its folder relative to the run folder (checkpoint.h5 is there)
 
   int nSpheres() const { return int(config.spheres.size()); }
   int nWalls() const { return int(scene.walls.size()); }
@@ -177,21 +201,64 @@ std::pair<double, double> sceneExtentY(const Scene &scene) {
 int runMain(const RunOptions &options, const char *argv0) {
   // Everything about the input is checked before anything is written.
   std::vector<std::unique_ptr<CaseRun>> cases;
+  const bool restart = !options.restartDir.empty();
+  CheckpointData checkpoint;
+  fs::path root; // the run folder: checkpoint.h5 and, for a batch, one folder per case
   try {
-    if (options.casePaths.empty())
-      throw ConfigError("no case file given");
-    for (const auto &path : options.casePaths) {
-      if (!fs::exists(path))
-        throw ConfigError(path + ": case file not found");
-      auto c = std::make_unique<CaseRun>();
-      c->config = loadCase(path, options.sets);
-      cases.push_back(std::move(c));
+    if (restart) {
+      root = options.restartDir;
+      const fs::path file = root / "checkpoint.h5";
+      if (!fs::exists(file))
+        throw ConfigError(file.string() + ": no checkpoint to restart from");
+      try {
+        checkpoint = readCheckpoint(file.string());
+        if (checkpoint.s("run/format") != kCheckpointFormat)
+          throw std::runtime_error("not an icedem checkpoint of this version");
+      } catch (const std::runtime_error &e) {
+        throw ConfigError(file.string() + ": " + e.what());
+      }
+      for (const auto &set : options.sets)
+        if (set.rfind("run.", 0) != 0)
+          throw ConfigError("--set " + set + ": on a restart only run.* settings may change (the state is fixed)");
+      const long long n = checkpoint.integer("run/cases");
+      for (long long k = 0; k < n; ++k) {
+        auto c = std::make_unique<CaseRun>();
+        const std::string key = "case" + std::to_string(k) + "/";
+        c->relDir = checkpoint.s(key + "folder");
+        c->casePath = checkpoint.s(key + "case");
+        const fs::path resolved = root / c->relDir / "case.resolved.toml";
+        if (!fs::exists(resolved))
+          throw ConfigError(resolved.string() + ": case file not found (needed to restart)");
+        c->config = loadCase(resolved.string(), options.sets);
+        cases.push_back(std::move(c));
+      }
+    } else {
+      if (options.casePaths.empty())
+        throw ConfigError("no case file given");
+      for (const auto &path : options.casePaths) {
+        if (!fs::exists(path))
+          throw ConfigError(path + ": case file not found");
+        auto c = std::make_unique<CaseRun>();
+        c->config = loadCase(path, options.sets);
+        c->casePath = path;
+        cases.push_back(std::move(c));
+      }
     }
   } catch (const ConfigError &e) {
     std::cerr << "icedem: error: " << e.what() << "\n";
     return kExitBadInput;
   }
   const bool batch = cases.size() > 1;
+  if (!restart) {
+    if (batch) {
+      root = options.outDir.empty() ? fs::path("runs") : fs::path(options.outDir);
+      for (auto &c : cases)
+        c->relDir = fs::path(c->casePath).stem();
+    } else {
+      root = options.outDir.empty() ? fs::path("runs") / fs::path(cases[0]->casePath).stem() : fs::path(options.outDir);
+      cases[0]->relDir = ".";
+    }
+  }
   KokkosSession kokkos(options.threads, argv0);
   int status = kExitOk;
   {
@@ -209,10 +276,10 @@ int runMain(const RunOptions &options, const char *argv0) {
           params = c.params;
         } else {
           if (physicsKey(c.params) != physicsKey(params))
-            throw ConfigError(c.config.path +
+            throw ConfigError(c.casePath +
                               ": a batch needs the same ice, contact, bond, water and run settings in "
                               "every case (they differ from " +
-                              cases[0]->config.path + ")");
+                              cases[0]->casePath + ")");
           params.dt = std::min(params.dt, c.params.dt);
           params.contactCapacity = std::max(params.contactCapacity, c.params.contactCapacity);
         }
@@ -220,7 +287,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (batch) {
           for (size_t k = 0; k < c.scene.walls.size(); ++k)
             if (c.scene.walls[k].type != WallType::Revolution)
-              throw ConfigError(c.config.path + ": wall '" + c.scene.wallNames[k] +
+              throw ConfigError(c.casePath + ": wall '" + c.scene.wallNames[k] +
                                 "' is a plane or cylinder; a batch holds only cases whose walls are structures");
           double dMax = 0.0;
           for (const auto &p : c.scene.particles)
@@ -260,10 +327,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     }
     for (auto &cp : cases) {
       CaseRun &c = *cp;
-      const fs::path stem = fs::path(c.config.path).stem();
-      c.out = options.outDir.empty() ? fs::path("runs") / stem
-              : batch                ? fs::path(options.outDir) / stem
-                                     : fs::path(options.outDir);
+      c.out = c.relDir == "." ? root : root / c.relDir;
       std::error_code ec;
       fs::create_directories(c.out, ec);
       if (ec) {
@@ -341,6 +405,26 @@ int runMain(const RunOptions &options, const char *argv0) {
           c.columns.push_back({"sphere" + std::to_string(k) + "_" + q, q[0] == 'F' ? "N" : q[0] == 'v' ? "m/s" : "m"});
       if (c.config.bending.present)
         c.columns.push_back({"loader_displacement_m", "m"});
+      // A restart keeps the records up to the checkpoint (later ones were written after it).
+      std::vector<std::vector<double>> kept;
+      if (restart) {
+        const long long upTo = checkpoint.i("engine/counters").at(0);
+        try {
+          std::vector<std::vector<double>> cols;
+          for (const auto &col : c.columns)
+            cols.push_back(readLoadColumn((c.out / "loads.h5").string(), col.name));
+          for (size_t r = 0; r < cols[0].size() && cols[1][r] <= double(upTo); ++r) {
+            std::vector<double> row;
+            for (const auto &col : cols)
+              row.push_back(r < col.size() ? col[r] : NAN);
+            kept.push_back(row);
+          }
+        } catch (const std::runtime_error &e) {
+          std::cerr << "icedem: error: " << (c.out / "loads.h5").string() << ": " << e.what()
+                    << " (the records before the checkpoint are needed to restart)\n";
+          return kExitBadInput;
+        }
+      }
       c.loads.open(c.out / "loads.csv");
       for (size_t k = 0; k < c.columns.size(); ++k)
         c.loads << (k ? "," : "") << c.columns[k].name;
@@ -352,6 +436,27 @@ int runMain(const RunOptions &options, const char *argv0) {
       c.peakWallForce.assign(c.nWalls(), 0.0);
       c.peakSphereForce.assign(c.nSpheres(), 0.0);
       c.wallForceSum.assign(3 * c.nWalls(), 0.0);
+      auto column = [&](const std::string &name) {
+        for (size_t k = 0; k < c.columns.size(); ++k)
+          if (c.columns[k].name == name)
+            return int(k);
+        return -1;
+      };
+      for (const auto &row : kept) {
+        for (size_t q = 0; q < row.size(); ++q)
+          c.loads << (q ? "," : "") << row[q];
+        c.loads << "\n";
+        c.loadsH5->append(row);
+        if (c.structureWall >= 0) {
+          c.seriesT.push_back(row[0]);
+          c.seriesFx.push_back(row[column("structure_Fx_N")]);
+          c.seriesFz.push_back(row[column("structure_Fz_N")]);
+          c.seriesSx.push_back(row[column("structure_support_Fx_N")]);
+        }
+        if (c.config.bending.present)
+          c.bendingTest->add(row[column("loader_displacement_m")], row[column("loader_Fz_N")],
+                             (long long)c.scene.bonds.size() - (long long)row[column("bonds_intact")]);
+      }
     }
 
     auto moveStructure = [&](CaseRun &c) {
@@ -362,6 +467,66 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (auto &c : cases)
       if (c->structureWall >= 0)
         moveStructure(*c);
+
+    // A restart: the engine and every case exactly as they were when the checkpoint was taken.
+    double wallBefore = 0.0; // wall time of the earlier parts of the run
+    if (restart) {
+      try {
+        sim.loadState(checkpoint, "engine");
+        wallBefore = checkpoint.scalar("run/wall_time_s");
+        for (size_t k = 0; k < cases.size(); ++k) {
+          CaseRun &c = *cases[k];
+          const std::string key = "case" + std::to_string(k) + "/";
+          auto vec = [&](const std::string &name) {
+            const auto &v = checkpoint.d(key + name);
+            return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).eval();
+          };
+          c.structure->restore(vec("structure_q"), vec("structure_v"), vec("structure_a"));
+          c.peakWallForce = checkpoint.d(key + "peak_wall_force");
+          c.peakSphereForce = checkpoint.d(key + "peak_sphere_force");
+          c.wallForceSum = checkpoint.d(key + "wall_force_sum");
+          c.wallForceSteps = checkpoint.integer(key + "wall_force_steps");
+          c.stepsDone = checkpoint.integer(key + "steps_done");
+          c.done = c.stepsDone >= c.totalSteps || (c.config.bending.present && c.bendingTest->failed());
+        }
+      } catch (const std::runtime_error &e) {
+        std::cerr << "icedem: error: " << (root / "checkpoint.h5").string() << ": " << e.what() << "\n";
+        return kExitBadInput;
+      }
+    }
+    const long long firstStep = sim.steps();
+
+    // The checkpoint: the engine's state and every case's own (structure, running sums, peaks);
+    // the records and snapshots stay in their files, a restart keeps those up to this step.
+    auto writeRunCheckpoint = [&](double wallNow) {
+      CheckpointData cp;
+      cp.strings["run/format"] = kCheckpointFormat;
+      cp.strings["run/backend"] = backendName();
+      cp.doubles["run/wall_time_s"] = {wallBefore + wallNow};
+      cp.ints["run/cases"] = {(long long)cases.size()};
+      sim.saveState(cp, "engine");
+      for (size_t k = 0; k < cases.size(); ++k) {
+        const CaseRun &c = *cases[k];
+        const std::string key = "case" + std::to_string(k) + "/";
+        cp.strings[key + "folder"] = c.relDir.string();
+        cp.strings[key + "case"] = c.casePath;
+        auto put = [&](const std::string &name, const Eigen::VectorXd &v) {
+          cp.doubles[key + name] = std::vector<double>(v.data(), v.data() + v.size());
+        };
+        put("structure_q", c.structure->q());
+        put("structure_v", c.structure->qdot());
+        put("structure_a", c.structure->qddot());
+        cp.doubles[key + "peak_wall_force"] = c.peakWallForce;
+        cp.doubles[key + "peak_sphere_force"] = c.peakSphereForce;
+        cp.doubles[key + "wall_force_sum"] = c.wallForceSum;
+        cp.ints[key + "wall_force_steps"] = {c.wallForceSteps};
+        cp.ints[key + "steps_done"] = {c.stepsDone};
+        c.loadsH5->flush();
+      }
+      for (auto &c : cases)
+        c->loads.flush();
+      writeCheckpoint((root / "checkpoint.h5").string(), cp);
+    };
 
     // Wall forces are recorded as the mean over the steps since the previous record (a boxcar
     // over the record interval), so that a record does not depend on which step it samples.
@@ -443,7 +608,12 @@ int runMain(const RunOptions &options, const char *argv0) {
         c->snapshots->write(d);
       }
     };
-    {
+    if (restart) { // continue the snapshot files, dropping any written after the checkpoint
+      for (auto &c : cases)
+        if (fs::exists(c->out / "snapshots.h5"))
+          c->snapshots = std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(),
+                                                         (c->out / "snapshots.xdmf").string(), sim.time() + 1e-12);
+    } else {
       std::vector<CaseRun *> due;
       for (auto &c : cases)
         if (c->snapshotEvery > 0)
@@ -454,10 +624,25 @@ int runMain(const RunOptions &options, const char *argv0) {
     Progress progress(cases[0]->config.run.progressInterval, options.quiet);
     const auto start = std::chrono::steady_clock::now();
     auto wallSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    if (!restart)
+      for (auto &c : cases)
+        record(*c, sim.diagnostics(c->firstParticle, c->idEnd()));
+    StopSignals signals;
+    const double checkpointEvery = cases[0]->config.run.checkpointInterval;
+    double lastCheckpoint = 0.0;
+    bool stop = false, interrupted = false;
+    bool allDoneAtStart = true;
     for (auto &c : cases)
-      record(*c, sim.diagnostics(c->firstParticle, c->idEnd()));
-    bool stop = false;
-    while (sim.steps() < runSteps && !stop) {
+      allDoneAtStart = allDoneAtStart && c->done;
+    while (sim.steps() < runSteps && !stop && !allDoneAtStart) {
+      if (gStopRequested) {
+        interrupted = stop = true;
+        break;
+      }
+      if (checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery) {
+        writeRunCheckpoint(wallSeconds());
+        lastCheckpoint = wallSeconds();
+      }
       sim.step();
       std::vector<CaseRun *> snapshotsDue;
       bool allDone = true;
@@ -507,17 +692,22 @@ int runMain(const RunOptions &options, const char *argv0) {
       const double wall = wallSeconds();
       if (progress.due(wall))
         progress.print(wall, sim.time(), double(runSteps) * params.dt, sim.steps(), runSteps,
-                       double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-9), sim.intactBonds(),
-                       sim.bondCountInitial());
+                       double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-9),
+                       sim.intactBonds(), sim.bondCountInitial());
     }
     Kokkos::fence();
     const double wall = wallSeconds();
     progress.finish();
+    bool anyFailure = false;
+    for (auto &c : cases)
+      anyFailure = anyFailure || !c->failure.empty();
+    if (!anyFailure && (interrupted || checkpointEvery > 0))
+      writeRunCheckpoint(wall);
 
     JsonObject kernels;
     for (const auto &[label, seconds] : sim.timers().seconds())
       kernels.add(label, seconds);
-    const double runRate = double(sim.particleCount()) * double(sim.steps()) / std::max(wall, 1e-12);
+    const double runRate = double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-12);
     for (auto &cp : cases) {
       CaseRun &c = *cp;
       c.loads.close();
@@ -531,7 +721,11 @@ int runMain(const RunOptions &options, const char *argv0) {
       std::string caseStatus = "completed", message = c.failure;
       if (!c.failure.empty())
         caseStatus = "unstable";
-      else if (stop && !c.done) {
+      else if (interrupted && !c.done) {
+        caseStatus = "interrupted";
+        message = "stopped by a signal at step " + std::to_string(sim.steps()) +
+                  "; continue with icedem run --restart " + root.string();
+      } else if (stop && !c.done) {
         caseStatus = "stopped";
         message = "another case of the batch went unstable";
       }
@@ -539,7 +733,7 @@ int runMain(const RunOptions &options, const char *argv0) {
       JsonObject summary;
       summary.add("status", caseStatus)
           .add("message", message)
-          .add("case", c.config.path)
+          .add("case", c.casePath)
           .add("title", c.config.title)
           .add("backend", backendName())
           .add("threads", backendThreads())
@@ -549,7 +743,7 @@ int runMain(const RunOptions &options, const char *argv0) {
           .add("steps", steps)
           .add("dt_s", params.dt)
           .add("simulated_time_s", double(steps) * params.dt)
-          .add("wall_time_s", wall)
+          .add("wall_time_s", wallBefore + wall)
           .add("particle_steps_per_s", runRate)
           .add("contact_rebuilds", sim.contactRebuilds())
           .add("sorts", sim.sorts())
@@ -559,7 +753,7 @@ int runMain(const RunOptions &options, const char *argv0) {
       if (batch) {
         std::ostringstream names;
         for (size_t k = 0; k < cases.size(); ++k)
-          names << (k ? ", " : "") << cases[k]->config.path;
+          names << (k ? ", " : "") << cases[k]->casePath;
         summary.add("batch_cases", names.str()).add("batch_particles", sim.particleCount());
       }
       if (c.structureWall >= 0) {
@@ -592,9 +786,14 @@ int runMain(const RunOptions &options, const char *argv0) {
         status = kExitUnstable;
       }
     }
+    if (status == kExitOk && interrupted) {
+      std::cerr << "icedem: interrupted at step " << sim.steps() << " (t = " << sim.time()
+                << " s); checkpoint written; continue with: icedem run --restart " << root.string() << "\n";
+      status = kExitInterrupted;
+    }
     if (status == kExitOk && !options.quiet)
       std::fprintf(stderr, "icedem: %lld steps of %d particles in %.2f s (%.3g particle-steps/s, %s, %d threads); %s\n",
-                   sim.steps(), sim.particleCount(), wall, runRate, backendName().c_str(), backendThreads(),
+                   sim.steps() - firstStep, sim.particleCount(), wall, runRate, backendName().c_str(), backendThreads(),
                    batch ? "a summary.json in each case folder" : (cases[0]->out / "summary.json").c_str());
   }
   return status;

@@ -11,8 +11,12 @@ int main(int argc, char **argv) {
   app.require_subcommand(1);
   icedem::RunOptions run;
   auto *runCmd = app.add_subcommand("run", "run a case");
-  runCmd->add_option("cases", run.casePaths, "case file (TOML); several: one batch, run side by side on one device")
-      ->required();
+  auto *casesOpt = runCmd->add_option("cases", run.casePaths,
+                                      "case file (TOML); several: one batch, run side by side on one device");
+  auto *restartOpt = runCmd->add_option("--restart", run.restartDir,
+                                        "continue the run in this folder from its checkpoint.h5 (--set run.* may "
+                                        "change, e.g. run.end_time)");
+  casesOpt->excludes(restartOpt);
   runCmd->add_option("-o,--output", run.outDir, "output folder (default: runs/<case name>)");
   runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)
@@ -34,8 +38,13 @@ int main(int argc, char **argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : icedem::kExitBadInput;
   }
-  if (*runCmd)
+  if (*runCmd) {
+    if (run.casePaths.empty() && run.restartDir.empty()) {
+      std::cerr << "icedem run: give a case file (or several), or --restart RUN_DIR\n";
+      return icedem::kExitBadInput;
+    }
     return icedem::runMain(run, argv[0]);
+  }
   if (*analyzeCmd)
     return icedem::analyzeMain(loadsPath);
   if (*infoCmd)

@@ -16,16 +16,17 @@ struct ConfigError : std::runtime_error {
 };
 
 struct RunConfig {
-  double endTime = 0.1;          ///< simulated time [s]
-  double dt = 0.0;               ///< time step [s]; 0: dt_safety x stable bound
-  double dtSafety = 0.35;        ///< fraction of the stable bound used when dt = 0 (see README)
-  int sortInterval = 100;        ///< steps between sort-by-cell (0: never)
-  double skinRatio = 0.2;        ///< Verlet skin as a fraction of the largest diameter
-  double recordInterval = 1e-3;  ///< simulated time between load records [s]
-  double progressInterval = 2.0; ///< wall time between progress lines [s]
-  double snapshotInterval = 0.0; ///< simulated time between particle snapshots [s]; 0: none
-  bool kernelTimers = false;     ///< time each labelled kernel (a device fence after each)
-  double maxSpeed = 100.0;       ///< a particle faster than this stops the run [m/s]
+  double endTime = 0.1;               ///< simulated time [s]
+  double dt = 0.0;                    ///< time step [s]; 0: dt_safety x stable bound
+  double dtSafety = 0.35;             ///< fraction of the stable bound used when dt = 0 (see README)
+  int sortInterval = 100;             ///< steps between sort-by-cell (0: never)
+  double skinRatio = 0.2;             ///< Verlet skin as a fraction of the largest diameter
+  double recordInterval = 1e-3;       ///< simulated time between load records [s]
+  double progressInterval = 2.0;      ///< wall time between progress lines [s]
+  double snapshotInterval = 0.0;      ///< simulated time between particle snapshots [s]; 0: none
+  bool kernelTimers = false;          ///< time each labelled kernel (a device fence after each)
+  double maxSpeed = 100.0;            ///< a particle faster than this stops the run [m/s]
+  double checkpointInterval = 1800.0; ///< wall time between checkpoints [s]; 0: only on SIGINT/SIGTERM
   Array3 gravity{0.0, 0.0, -9.81};
 };
 

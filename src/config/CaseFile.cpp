@@ -99,8 +99,12 @@ void describeRun(RunConfig &r, Table &t) {
   t.num("snapshot_interval", r.snapshotInterval, atLeast(0),
         "simulated time between snapshots (snapshots.h5 + snapshots.xdmf) [s]; 0 = none");
   t.num("max_speed", r.maxSpeed, above(0), "a particle faster than this stops the run [m/s]");
-  t.boolean("kernel_timers", r.kernelTimers, "time every labelled kernel (a device fence after each; off: faster small runs on a GPU)");
+  t.boolean("kernel_timers", r.kernelTimers,
+            "time every labelled kernel (a device fence after each; off: faster small runs on a GPU)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
+  t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
+        "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "
+        "signal");
 }
 
 void describeIce(IceConfig &c, Table &t) {

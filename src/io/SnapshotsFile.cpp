@@ -38,6 +38,46 @@ SnapshotsFile::SnapshotsFile(const std::string &h5Path, const std::string &xdmfP
   H5Gclose(H5Gcreate2(file_, "/snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
 }
 
+SnapshotsFile::SnapshotsFile(const std::string &h5Path, const std::string &xdmfPath, double upTo)
+    : h5Name_(std::filesystem::path(h5Path).filename().string()), xdmfPath_(xdmfPath) {
+  if (!std::filesystem::exists(h5Path)) {
+    file_ = H5Fcreate(h5Path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0)
+      throw std::runtime_error("cannot create " + h5Path);
+    H5Gclose(H5Gcreate2(file_, "/snapshots", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    return;
+  }
+  file_ = H5Fopen(h5Path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error("cannot open " + h5Path + " to continue it");
+  bool dropping = false;
+  for (int k = 0;; ++k) {
+    const std::string name = "/snapshots/" + std::to_string(k);
+    if (H5Lexists(file_, name.c_str(), H5P_DEFAULT) <= 0)
+      break;
+    double t = 0.0;
+    const hid_t group = H5Gopen2(file_, name.c_str(), H5P_DEFAULT);
+    const hid_t attr = H5Aopen(group, "time", H5P_DEFAULT);
+    H5Aread(attr, H5T_NATIVE_DOUBLE, &t);
+    H5Aclose(attr);
+    const hid_t ds = H5Dopen2(group, "radius", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(ds);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    H5Sclose(space);
+    H5Dclose(ds);
+    H5Gclose(group);
+    if (dropping || t > upTo) {
+      dropping = true;
+      H5Ldelete(file_, name.c_str(), H5P_DEFAULT);
+      continue;
+    }
+    times_.push_back(t);
+    sizes_.push_back(size_t(n));
+  }
+  writeIndex();
+}
+
 SnapshotsFile::~SnapshotsFile() {
   if (file_ >= 0)
     H5Fclose(file_);

@@ -16,6 +16,9 @@ struct SnapshotData {
 class SnapshotsFile {
 public:
   SnapshotsFile(const std::string &h5Path, const std::string &xdmfPath);
+  /// Continues an existing file (a restart): keeps the snapshots at times <= `upTo`, drops later
+  /// ones (written after the checkpoint), and appends from there. Creates the file if absent.
+  SnapshotsFile(const std::string &h5Path, const std::string &xdmfPath, double upTo);
   ~SnapshotsFile();
   SnapshotsFile(const SnapshotsFile &) = delete;
   SnapshotsFile &operator=(const SnapshotsFile &) = delete;

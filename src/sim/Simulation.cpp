@@ -236,6 +236,150 @@ void Simulation::step() {
   ++steps_;
 }
 
+namespace {
+
+// Views to and from flat host vectors in (i, j, k) order, whatever the layout.
+template <class T, class V> std::vector<T> flatten(const V &view) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
+  std::vector<T> out;
+  out.reserve(h.size());
+  if constexpr (V::rank == 1) {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      out.push_back(T(h(i)));
+  } else if constexpr (V::rank == 2) {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (size_t j = 0; j < h.extent(1); ++j)
+        out.push_back(T(h(i, j)));
+  } else {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (size_t j = 0; j < h.extent(1); ++j)
+        for (size_t k = 0; k < h.extent(2); ++k)
+          out.push_back(T(h(i, j, k)));
+  }
+  return out;
+}
+
+template <class T, class V> void unflatten(const std::vector<T> &in, const V &view, const std::string &name) {
+  auto h = Kokkos::create_mirror_view(view);
+  if (in.size() != h.size())
+    throw std::runtime_error("checkpoint entry " + name + " has " + std::to_string(in.size()) + " values, expected " +
+                             std::to_string(h.size()) + " (another case or build?)");
+  size_t c = 0;
+  using E = typename V::non_const_value_type;
+  if constexpr (V::rank == 1) {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      h(i) = E(in[c++]);
+  } else if constexpr (V::rank == 2) {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (size_t j = 0; j < h.extent(1); ++j)
+        h(i, j) = E(in[c++]);
+  } else {
+    for (size_t i = 0; i < h.extent(0); ++i)
+      for (size_t j = 0; j < h.extent(1); ++j)
+        for (size_t k = 0; k < h.extent(2); ++k)
+          h(i, j, k) = E(in[c++]);
+  }
+  Kokkos::deep_copy(view, h);
+}
+
+} // namespace
+
+void Simulation::saveState(CheckpointData &out, const std::string &prefix) const {
+  const std::string p = prefix + "/";
+  const ParticleState &ps = particles_;
+  out.ints[p + "sizes"] = {ps.n, bonds_.capacity, contacts_.capacity, nWalls_};
+  out.doubles[p + "x"] = flatten<double>(ps.x);
+  out.doubles[p + "v"] = flatten<double>(ps.v);
+  out.doubles[p + "w"] = flatten<double>(ps.w);
+  out.doubles[p + "f"] = flatten<double>(ps.f);
+  out.doubles[p + "t"] = flatten<double>(ps.t);
+  out.doubles[p + "x_ref"] = flatten<double>(ps.xRef);
+  out.doubles[p + "radius"] = flatten<double>(ps.radius);
+  out.doubles[p + "mass"] = flatten<double>(ps.mass);
+  out.doubles[p + "inertia"] = flatten<double>(ps.inertia);
+  out.ints[p + "id"] = flatten<long long>(ps.id);
+  out.ints[p + "flags"] = flatten<long long>(ps.flags);
+  out.ints[p + "bond_partner"] = flatten<long long>(bonds_.partner);
+  out.bytes[p + "bond_intact"] = flatten<unsigned char>(bonds_.intact);
+  out.doubles[p + "bond_rest_length"] = flatten<double>(bonds_.restLength);
+  out.doubles[p + "bond_shear"] = flatten<double>(bonds_.shear);
+  out.doubles[p + "bond_bending"] = flatten<double>(bonds_.bending);
+  out.doubles[p + "bond_twist"] = flatten<double>(bonds_.twist);
+  out.ints[p + "contact_count"] = flatten<long long>(contacts_.count);
+  out.ints[p + "contact_partner"] = flatten<long long>(contacts_.partner);
+  out.ints[p + "contact_partner_id"] = flatten<long long>(contacts_.partnerId);
+  out.doubles[p + "contact_history"] = flatten<double>(contacts_.history);
+  out.doubles[p + "wall_history"] = flatten<double>(contacts_.wallHistory);
+  out.doubles[p + "scalars"] = {time_, nextDisplacement2_};
+  out.ints[p + "counters"] = {steps_, bondsInitial_, rebuilds_, sorts_, lastSortStep_};
+  out.doubles[p + "wall_force"] = wallForce_;
+  std::vector<double> motion;
+  std::vector<long long> external;
+  for (int k = 0; k < nWalls_; ++k) {
+    motion.insert(motion.end(), {motion_.offset[k].x, motion_.offset[k].y, motion_.offset[k].z, motion_.velocity[k].x,
+                                 motion_.velocity[k].y, motion_.velocity[k].z});
+    external.push_back(externalMotion_[k] ? 1 : 0);
+  }
+  out.doubles[p + "wall_motion"] = motion;
+  out.ints[p + "wall_external_motion"] = external;
+}
+
+void Simulation::loadState(const CheckpointData &in, const std::string &prefix) {
+  const std::string p = prefix + "/";
+  const auto &sizes = in.i(p + "sizes");
+  if (sizes.size() != 4 || sizes[0] != particles_.n || sizes[3] != nWalls_)
+    throw std::runtime_error("checkpoint: it holds " + std::to_string(sizes.at(0)) + " particles and " +
+                             std::to_string(sizes.at(3)) + " walls; this case has " + std::to_string(particles_.n) +
+                             " and " + std::to_string(nWalls_));
+  const int n = particles_.n;
+  if (int(sizes[1]) != bonds_.capacity)
+    bonds_.allocate(n, int(sizes[1]));
+  if (int(sizes[2]) != contacts_.capacity) {
+    contacts_.allocate(n, int(sizes[2]), nWalls_);
+    spare_.allocate(n, int(sizes[2]), nWalls_);
+  }
+  ParticleState &ps = particles_;
+  unflatten(in.d(p + "x"), ps.x, "x");
+  unflatten(in.d(p + "v"), ps.v, "v");
+  unflatten(in.d(p + "w"), ps.w, "w");
+  unflatten(in.d(p + "f"), ps.f, "f");
+  unflatten(in.d(p + "t"), ps.t, "t");
+  unflatten(in.d(p + "x_ref"), ps.xRef, "x_ref");
+  unflatten(in.d(p + "radius"), ps.radius, "radius");
+  unflatten(in.d(p + "mass"), ps.mass, "mass");
+  unflatten(in.d(p + "inertia"), ps.inertia, "inertia");
+  unflatten(in.i(p + "id"), ps.id, "id");
+  unflatten(in.i(p + "flags"), ps.flags, "flags");
+  unflatten(in.i(p + "bond_partner"), bonds_.partner, "bond_partner");
+  unflatten(in.b(p + "bond_intact"), bonds_.intact, "bond_intact");
+  unflatten(in.d(p + "bond_rest_length"), bonds_.restLength, "bond_rest_length");
+  unflatten(in.d(p + "bond_shear"), bonds_.shear, "bond_shear");
+  unflatten(in.d(p + "bond_bending"), bonds_.bending, "bond_bending");
+  unflatten(in.d(p + "bond_twist"), bonds_.twist, "bond_twist");
+  unflatten(in.i(p + "contact_count"), contacts_.count, "contact_count");
+  unflatten(in.i(p + "contact_partner"), contacts_.partner, "contact_partner");
+  unflatten(in.i(p + "contact_partner_id"), contacts_.partnerId, "contact_partner_id");
+  unflatten(in.d(p + "contact_history"), contacts_.history, "contact_history");
+  unflatten(in.d(p + "wall_history"), contacts_.wallHistory, "wall_history");
+  const auto &scalars = in.d(p + "scalars");
+  time_ = scalars.at(0);
+  nextDisplacement2_ = scalars.at(1);
+  const auto &counters = in.i(p + "counters");
+  steps_ = counters.at(0);
+  bondsInitial_ = counters.at(1);
+  rebuilds_ = counters.at(2);
+  sorts_ = counters.at(3);
+  lastSortStep_ = counters.at(4);
+  wallForce_ = in.d(p + "wall_force");
+  const auto &motion = in.d(p + "wall_motion");
+  const auto &external = in.i(p + "wall_external_motion");
+  for (int k = 0; k < nWalls_; ++k) {
+    motion_.offset[k] = {motion.at(6 * k), motion.at(6 * k + 1), motion.at(6 * k + 2)};
+    motion_.velocity[k] = {motion.at(6 * k + 3), motion.at(6 * k + 4), motion.at(6 * k + 5)};
+    externalMotion_[k] = external.at(k) != 0;
+  }
+}
+
 HostParticles Simulation::hostParticles(bool fragments) const {
   const int n = particles_.n;
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.x);

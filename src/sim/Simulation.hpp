@@ -3,6 +3,7 @@
 #include "../../kernels/Diagnostics.hpp"
 #include "../../kernels/SortByCell.hpp"
 #include "../../kernels/ClosingKernel.hpp"
+#include "../io/Checkpoint.hpp"
 #include "Scene.hpp"
 
 #include <map>
@@ -89,6 +90,12 @@ public:
   std::vector<std::vector<int>> hostContactCandidates() const;
   /// Tangential history of particle id `a` towards id `b` (zero if not a candidate).
   Vec3 contactHistory(int a, int b) const;
+
+  /// Everything the next step depends on (particle, bond and contact arrays in their current
+  /// order, counters, wall motion, the predicted displacement), under `prefix` in `out`.
+  void saveState(CheckpointData &out, const std::string &prefix) const;
+  /// Replaces the state by a saved one of the same scene; the run then continues bit for bit.
+  void loadState(const CheckpointData &in, const std::string &prefix);
 
   KernelTimers &timers() { return timers_; }
   const ParticleState &particles() const { return particles_; }

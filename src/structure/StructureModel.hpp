@@ -28,6 +28,14 @@ public:
   Eigen::Vector3d supportForce() const { return B_.transpose() * (C_ * v_ + K_ * q_); }
   const Eigen::VectorXd &q() const { return q_; }
   void setState(const Eigen::VectorXd &q, const Eigen::VectorXd &v);
+  /// The whole state as saved (a restart): generalised displacement, velocity, acceleration.
+  void restore(const Eigen::VectorXd &q, const Eigen::VectorXd &v, const Eigen::VectorXd &a) {
+    q_ = q;
+    v_ = v;
+    a_ = a;
+  }
+  const Eigen::VectorXd &qdot() const { return v_; }
+  const Eigen::VectorXd &qddot() const { return a_; }
 
 private:
   Eigen::MatrixXd M_, C_, K_, B_;

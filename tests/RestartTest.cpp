@@ -1,0 +1,106 @@
+// Checkpoint and restart: a run split in two halves by a restart ends in the same state, bit for
+// bit, as the run in one go; a run stopped by SIGTERM writes a checkpoint and continues from it.
+#include "CliRun.hpp"
+#include "src/io/Checkpoint.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using namespace icedem::test;
+
+namespace {
+// The HSVA cone breaking a small sheet: bonds break and contacts form in both halves.
+const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.922,0.4,0.0]"
+                            " --set run.snapshot_interval=0.01";
+} // namespace
+
+TEST(Restart, SplitRunIsBitIdentical) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_restart_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink;
+  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.06", out / "whole"));
+  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.03", out / "split"));
+  const std::string cmd =
+      icedemBinary() + " run --restart " + (out / "split").string() + " --set run.end_time=0.06 -q > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto a = icedem::readCheckpoint((out / "whole" / "checkpoint.h5").string());
+  const auto b = icedem::readCheckpoint((out / "split" / "checkpoint.h5").string());
+  int compared = 0;
+  for (const auto &[name, v] : a.doubles)
+    if (name.rfind("engine/", 0) == 0) {
+      EXPECT_TRUE(v == b.d(name)) << name << " differs";
+      ++compared;
+    }
+  for (const auto &[name, v] : a.ints)
+    if (name.rfind("engine/", 0) == 0) {
+      EXPECT_TRUE(v == b.i(name)) << name << " differs";
+      ++compared;
+    }
+  EXPECT_TRUE(a.b("engine/bond_intact") == b.b("engine/bond_intact"));
+  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  EXPECT_EQ(a.d("case0/structure_v"), b.d("case0/structure_v"));
+  EXPECT_GE(compared, 25);
+  // Bonds broke in the second half, so the halves did real work.
+  const std::string s = readFile(out / "split" / "summary.json");
+  EXPECT_EQ(jsonNumber(s, "steps"), jsonNumber(readFile(out / "whole" / "summary.json"), "steps"));
+  EXPECT_LT(jsonNumber(s, "bonds_intact"), jsonNumber(s, "bonds_initial"));
+  std::printf("restart: %d engine arrays equal bit for bit after %g steps\n", compared, jsonNumber(s, "steps"));
+  fs::remove_all(out);
+}
+
+TEST(Restart, SigtermWritesACheckpointAndTheRunContinues) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_sigterm_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    const std::string args =
+        icedemBinary() + " run " + hsva + " --set run.end_time=5.0 -q -o " + out.string() + " > /dev/null 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + args).c_str(), (char *)nullptr);
+    _exit(127);
+  }
+  // Let it start stepping, then stop it as a batch scheduler would.
+  for (int k = 0; k < 100 && !fs::exists(out / "loads.csv"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  kill(pid, SIGTERM);
+  int raw = 0;
+  waitpid(pid, &raw, 0);
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 4); // interrupted, checkpoint written
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const std::string stopped = readFile(out / "summary.json");
+  EXPECT_NE(stopped.find("\"interrupted\""), std::string::npos);
+  const double stepsAtStop = jsonNumber(stopped, "steps");
+  EXPECT_GT(stepsAtStop, 0.0);
+  // Continue to a shorter end than asked at first: the restart may change run.end_time.
+  const double tStop = jsonNumber(stopped, "simulated_time_s");
+  const std::string cmd = icedemBinary() + " run --restart " + out.string() +
+                          " --set run.end_time=" + std::to_string(tStop + 0.005) + " -q > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string done = readFile(out / "summary.json");
+  EXPECT_NE(done.find("\"completed\""), std::string::npos);
+  EXPECT_GT(jsonNumber(done, "steps"), stepsAtStop);
+  fs::remove_all(out);
+}
+
+TEST(Restart, OnlyRunSettingsMayChange) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_restart_bad_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ASSERT_TRUE(runQuiet(sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink + " --set run.end_time=0.002", out));
+  const std::string cmd = icedemBinary() + " run --restart " + out.string() + " --set contact.mu_pp=0.3 -q > " +
+                          (out / "err.txt").string() + " 2>&1";
+  const int raw = std::system(cmd.c_str());
+  EXPECT_EQ(WEXITSTATUS(raw), 2);
+  EXPECT_NE(readFile(out / "err.txt").find("only run.* settings"), std::string::npos);
+  fs::remove_all(out);
+}
