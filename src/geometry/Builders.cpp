@@ -224,7 +224,9 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
         const bool edge = (xm && c == 0) || (xp && c == nc - 1) || (ym && r == 0) || (yp && r == rows - 1);
         const bool drive = (dxm && c == 0) || (dxp && c == nc - 1) || (dym && r == 0) || (dyp && r == rows - 1);
         p.flag = edge ? kFixed : (drive ? kDriven : kFree);
-        if (drive)
+        // A sheet with driven edges is dragged as a whole: it starts drifting at the boundary
+        // velocity (no start-up shock from its edges).
+        if (!plate.drivenEdges.empty() && !edge)
           p.v = vec(plate.driveVelocity);
         scene.particles.push_back(p);
       }
