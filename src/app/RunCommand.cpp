@@ -179,23 +179,6 @@ struct CaseRun {
   int idEnd() const { return firstParticle + nParticles; }
 };
 
-/// The y extent of a scene: its particles and its structures (surfaces of revolution).
-std::pair<double, double> sceneExtentY(const Scene &scene) {
-  double lo = 1e300, hi = -1e300;
-  for (const auto &p : scene.particles) {
-    lo = std::min(lo, p.x.y - p.radius);
-    hi = std::max(hi, p.x.y + p.radius);
-  }
-  for (const auto &w : scene.walls) {
-    double r = 0.0;
-    for (int k = 0; k < w.profilePoints; ++k)
-      r = std::max(r, w.profileR[k]);
-    lo = std::min(lo, w.point.y - r);
-    hi = std::max(hi, w.point.y + r);
-  }
-  return {lo, hi};
-}
-
 } // namespace
 
 int runMain(const RunOptions &options, const char *argv0) {
@@ -267,7 +250,6 @@ int runMain(const RunOptions &options, const char *argv0) {
     Scene merged;
     SimParams params;
     try {
-      double yNext = 0.0;
       for (size_t ci = 0; ci < cases.size(); ++ci) {
         CaseRun &c = *cases[ci];
         c.scene = buildScene(c.config);
@@ -283,39 +265,10 @@ int runMain(const RunOptions &options, const char *argv0) {
           params.dt = std::min(params.dt, c.params.dt);
           params.contactCapacity = std::max(params.contactCapacity, c.params.contactCapacity);
         }
-        double shift = 0.0;
-        if (batch) {
-          for (size_t k = 0; k < c.scene.walls.size(); ++k)
-            if (c.scene.walls[k].type != WallType::Revolution)
-              throw ConfigError(c.casePath + ": wall '" + c.scene.wallNames[k] +
-                                "' is a plane or cylinder; a batch holds only cases whose walls are structures");
-          double dMax = 0.0;
-          for (const auto &p : c.scene.particles)
-            dMax = std::max(dMax, 2.0 * p.radius);
-          const auto [lo, hi] = sceneExtentY(c.scene);
-          const double gap = std::max(1.0, 10.0 * dMax);
-          shift = ci == 0 ? 0.0 : yNext - lo;
-          yNext = hi + shift + gap;
-        }
-        c.firstParticle = int(merged.particles.size());
+        const Placement at = appendSideBySide(merged, c.scene, c.casePath, batch);
+        c.firstParticle = at.firstParticle;
         c.nParticles = int(c.scene.particles.size());
-        c.firstWall = int(merged.walls.size());
-        for (auto p : c.scene.particles) {
-          p.x.y += shift;
-          merged.particles.push_back(p);
-        }
-        for (const auto &b : c.scene.bonds)
-          merged.bonds.push_back({b.i + c.firstParticle, b.j + c.firstParticle});
-        for (size_t k = 0; k < c.scene.walls.size(); ++k) {
-          Wall w = c.scene.walls[k];
-          w.point.y += shift;
-          if (batch) {
-            w.idBegin = c.firstParticle;
-            w.idEnd = c.idEnd();
-          }
-          merged.walls.push_back(w);
-          merged.wallNames.push_back(c.scene.wallNames[k]);
-        }
+        c.firstWall = at.firstWall;
         merged.beamExtents = c.scene.beamExtents;
       }
       if (int(merged.walls.size()) > kMaxWalls)
