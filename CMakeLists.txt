@@ -53,7 +53,8 @@ add_library(icedem_core STATIC
   src/analysis/ThreePointBending.cpp
   src/analysis/LoadAnalysis.cpp
   src/structure/StructureModel.cpp
-  src/app/RunCommand.cpp)
+  src/app/RunCommand.cpp
+  src/app/BenchCommand.cpp)
 target_include_directories(icedem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config Eigen3::Eigen)
 

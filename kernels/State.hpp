@@ -72,6 +72,7 @@ struct ContactState {
   Kokkos::View<double **[3], MemSpace> history; ///< tangential spring displacement
   Kokkos::View<double **[3], MemSpace> wallHistory;
 
+  /// nWalls < 0: no wall-history array (the caller shares an existing one).
   void allocate(int n, int cap, int nWalls) {
     capacity = cap;
     count = IntView("icedem::contactCount", n);
@@ -79,7 +80,8 @@ struct ContactState {
     partnerId = Kokkos::View<int **, MemSpace>("icedem::contactPartnerId", n, cap);
     Kokkos::deep_copy(partnerId, -1);
     history = Kokkos::View<double **[3], MemSpace>("icedem::contactHistory", n, cap);
-    wallHistory = Kokkos::View<double **[3], MemSpace>("icedem::wallHistory", n, nWalls > 0 ? nWalls : 1);
+    if (nWalls >= 0)
+      wallHistory = Kokkos::View<double **[3], MemSpace>("icedem::wallHistory", n, nWalls > 0 ? nWalls : 1);
   }
 };
 

@@ -13,10 +13,24 @@ struct RunOptions {
   std::vector<std::string> casePaths; ///< one case, or several run side by side as one batch
   std::string outDir;                 ///< empty: runs/<case name>; a batch: DIR/<case name> for each
   std::vector<std::string> sets;      ///< key=value overrides
-  std::string restartDir; ///< continue the run in this folder from its checkpoint.h5
+  std::string restartDir;             ///< continue the run in this folder from its checkpoint.h5
   int threads = 0;                    ///< 0: the backend's default
   bool quiet = false;                 ///< no progress line
 };
+
+struct BenchOptions {
+  std::string casePath = "cases/hsva/cone_v380.toml"; ///< the sheet's material, water and cone
+  std::string sizes = "1e4,1e5,1e6";                  ///< total particles per measurement
+  int steps = 2000, warmup = 500;
+  int batch = 1;   ///< sheets side by side in one engine (each of sizes / batch)
+  int threads = 0; ///< 0: the backend's default
+  std::string outDir = "runs/bench";
+  std::string label;             ///< free text for the CSV (machine, card, date)
+  std::vector<std::string> sets; ///< key=value overrides of the case
+};
+
+/// \brief `icedem bench`: particle-steps/s over sheet sizes into OUT/bench.csv (appended).
+int benchMain(const BenchOptions &options, const char *argv0);
 
 /// \brief Initializes Kokkos (threads as given), runs `icedem run`, finalizes.
 int runMain(const RunOptions &options, const char *argv0);

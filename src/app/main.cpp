@@ -24,6 +24,21 @@ int main(int argc, char **argv) {
   runCmd->add_option("--threads", run.threads, "host threads (OpenMP backend)");
   runCmd->add_flag("-q,--quiet", run.quiet, "no progress line");
 
+  icedem::BenchOptions bench;
+  auto *benchCmd = app.add_subcommand("bench", "throughput on a bonded sheet that the HSVA cone is breaking");
+  benchCmd->add_option("case", bench.casePath, "case giving the sheet's material and the cone")->capture_default_str();
+  benchCmd->add_option("--particles", bench.sizes, "total particles per measurement, comma separated")
+      ->capture_default_str();
+  benchCmd->add_option("--steps", bench.steps, "timed steps per size")->capture_default_str();
+  benchCmd->add_option("--warmup", bench.warmup, "steps before timing")->capture_default_str();
+  benchCmd->add_option("--batch", bench.batch, "sheets side by side in one engine")->capture_default_str();
+  benchCmd->add_option("--threads", bench.threads, "host threads (OpenMP backend)");
+  benchCmd->add_option("-o,--output", bench.outDir, "folder of bench.csv (rows are appended)")->capture_default_str();
+  benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
+  benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+
   std::string loadsPath;
   auto *analyzeCmd = app.add_subcommand("analyze", "load statistics (F0, Fb, Fc, mean, std, frequency) of loads.h5");
   analyzeCmd->add_option("loads", loadsPath, "loads.h5 of a finished run")->required()->check(CLI::ExistingFile);
@@ -45,6 +60,8 @@ int main(int argc, char **argv) {
     }
     return icedem::runMain(run, argv[0]);
   }
+  if (*benchCmd)
+    return icedem::benchMain(bench, argv[0]);
   if (*analyzeCmd)
     return icedem::analyzeMain(loadsPath);
   if (*infoCmd)

@@ -39,7 +39,7 @@ struct SimParams {
   double dt = 0.0;        ///< time step [s]
   double skin = 0.0;      ///< Verlet skin [m]
   int sortInterval = 100; ///< steps between sort-by-cell; 0 = never
-  int contactCapacity = 24;
+  int contactCapacity = 12; ///< first size of the candidate rows (grows on overflow)
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

@@ -6,6 +6,10 @@
 #include "../../kernels/Integrate.hpp"
 #include "../../kernels/NeighborList.hpp"
 
+#if defined(KOKKOS_ENABLE_CUDA)
+#include <cuda_runtime.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -125,7 +129,6 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   wallForce_.assign(3 * nWalls_, 0.0);
 
   contacts_.allocate(n, params_.contactCapacity, nWalls_);
-  spare_.allocate(n, params_.contactCapacity, nWalls_);
   rebuildContacts(params_.sortInterval > 0);
   computeForces(0.0, false);
 }
@@ -175,18 +178,20 @@ void Simulation::rebuildContacts(bool sort) {
     }
   });
   timers_.time("icedem::contact_candidates", [&] {
-    std::swap(contacts_, spare_);
-    std::swap(contacts_.wallHistory, spare_.wallHistory);
-    int maxCount = buildContactCandidates(particles_, cells_, params_.skin, contacts_, spare_);
-    if (maxCount > contacts_.capacity) {
-      const int cap = maxCount + maxCount / 4 + 1;
-      ContactState grown;
-      grown.allocate(n, cap, nWalls_);
-      grown.wallHistory = contacts_.wallHistory;
-      contacts_ = grown;
-      buildContactCandidates(particles_, cells_, params_.skin, contacts_, spare_);
-      spare_.allocate(n, cap, nWalls_);
+    // The new list is built beside the old one, which lends it the tangential history, and
+    // then replaces it (the old one is freed: one list lives between rebuilds).
+    const ContactState previous = contacts_;
+    ContactState fresh;
+    fresh.allocate(n, previous.capacity, -1);
+    fresh.wallHistory = previous.wallHistory;
+    const int maxCount = buildContactCandidates(particles_, cells_, params_.skin, fresh, previous);
+    if (maxCount > fresh.capacity) {
+      fresh = ContactState{};
+      fresh.allocate(n, maxCount + maxCount / 4 + 1, -1);
+      fresh.wallHistory = previous.wallHistory;
+      buildContactCandidates(particles_, cells_, params_.skin, fresh, previous);
     }
+    contacts_ = fresh;
     setReferencePositions(particles_);
   });
   ++rebuilds_;
@@ -334,10 +339,8 @@ void Simulation::loadState(const CheckpointData &in, const std::string &prefix) 
   const int n = particles_.n;
   if (int(sizes[1]) != bonds_.capacity)
     bonds_.allocate(n, int(sizes[1]));
-  if (int(sizes[2]) != contacts_.capacity) {
+  if (int(sizes[2]) != contacts_.capacity)
     contacts_.allocate(n, int(sizes[2]), nWalls_);
-    spare_.allocate(n, int(sizes[2]), nWalls_);
-  }
   ParticleState &ps = particles_;
   unflatten(in.d(p + "x"), ps.x, "x");
   unflatten(in.d(p + "v"), ps.v, "v");
@@ -378,6 +381,56 @@ void Simulation::loadState(const CheckpointData &in, const std::string &prefix) 
     motion_.velocity[k] = {motion.at(6 * k + 3), motion.at(6 * k + 4), motion.at(6 * k + 5)};
     externalMotion_[k] = external.at(k) != 0;
   }
+}
+
+long long Simulation::stateBytes() const {
+  long long total = 0;
+  auto add = [&](const auto &view) {
+    total += (long long)(view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type));
+  };
+  const ParticleState &p = particles_;
+  for (const auto *v : {&p.x, &p.v, &p.w, &p.f, &p.t, &p.xRef})
+    add(*v);
+  for (const auto *v : {&p.radius, &p.mass, &p.inertia})
+    add(*v);
+  add(p.id);
+  add(p.flags);
+  add(bonds_.partner);
+  add(bonds_.intact);
+  add(bonds_.restLength);
+  add(bonds_.shear);
+  add(bonds_.bending);
+  add(bonds_.twist);
+  add(contacts_.count);
+  add(contacts_.partner);
+  add(contacts_.partnerId);
+  add(contacts_.history);
+  add(contacts_.wallHistory);
+  add(cells_.keys);
+  for (const auto *v : {&cells_.cell, &cells_.order, &cells_.cellStart, &cells_.cellEnd})
+    add(*v);
+  return total;
+}
+
+double Simulation::meanContactCandidates() const {
+  long long total = 0;
+  const IntView count = contacts_.count;
+  const int cap = contacts_.capacity;
+  Kokkos::parallel_reduce(
+      "icedem::count_candidates", RangePolicy(0, particles_.n),
+      KOKKOS_LAMBDA(const int i, long long &sum) { sum += count(i) < cap ? count(i) : cap; }, total);
+  return double(total) / double(particles_.n);
+}
+
+long long Simulation::deviceBytesInUse() {
+#if defined(KOKKOS_ENABLE_CUDA)
+  size_t freeBytes = 0, totalBytes = 0;
+  if (cudaMemGetInfo(&freeBytes, &totalBytes) != cudaSuccess)
+    return -1;
+  return (long long)(totalBytes - freeBytes);
+#else
+  return -1;
+#endif
 }
 
 HostParticles Simulation::hostParticles(bool fragments) const {

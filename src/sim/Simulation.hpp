@@ -97,6 +97,15 @@ public:
   /// Replaces the state by a saved one of the same scene; the run then continues bit for bit.
   void loadState(const CheckpointData &in, const std::string &prefix);
 
+  /// Bytes of device memory held by the engine's arrays (particles, bonds, contact lists with
+  /// their spare, cell lists).
+  long long stateBytes() const;
+  /// Mean number of contact candidates per particle (the current Verlet list).
+  double meanContactCandidates() const;
+  int bondCapacity() const { return bonds_.capacity; }
+  /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
+  static long long deviceBytesInUse();
+
   KernelTimers &timers() { return timers_; }
   const ParticleState &particles() const { return particles_; }
   const BondState &bonds() const { return bonds_; }
@@ -108,7 +117,7 @@ private:
   SimParams params_;
   ParticleState particles_;
   BondState bonds_;
-  ContactState contacts_, spare_;
+  ContactState contacts_;
   CellList cells_;
   WallView walls_;
   int nWalls_ = 0;

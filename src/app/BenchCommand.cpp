@@ -1,0 +1,185 @@
+// `icedem bench`: throughput of the engine on a bonded sheet that the HSVA cone is breaking, over
+// sheet sizes, with device memory per particle, a traffic model and the time of every labelled
+// kernel; small sheets can be batched (several side by side in one engine).
+#include "../config/CaseConfig.hpp"
+#include "../geometry/Builders.hpp"
+#include "../sim/Simulation.hpp"
+#include "../structure/StructureModel.hpp"
+#include "Commands.hpp"
+
+#include <Kokkos_Core.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace icedem {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// Bytes that one step must move per particle, counted kernel by kernel (FP64 state, each array
+/// element read or written once; partner reads assumed to hit the cache, which a sorted sheet
+/// mostly does): a lower bound of the traffic, so the bandwidth it gives is an effective one.
+double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls) {
+  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24;                       // x v w f t m I flags; x v w
+  const double bonds = 3 * 24 + 3 * 8 + 4                                 // own x v w r m I id
+                       + bondSlots * (4 + 1)                              // partner, intact of every slot
+                       + intactBondsPerParticle * (8 + 2 * (24 + 24 + 8)) // rest length; shear, bending, twist r+w
+                       + 2 * 24;                                          // f t
+  const double contacts = 4 + candidates * (4 + 2 * 24) + 2 * 2 * 24;     // count; partner, history r+w; f t r+w
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 24; // state, xRef; f t v w; wall history
+  return drift + bonds + contacts + closing;
+}
+
+std::vector<long long> parseSizes(const std::string &text) {
+  std::vector<long long> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ','))
+    if (!item.empty())
+      out.push_back((long long)std::llround(std::stod(item)));
+  return out;
+}
+
+} // namespace
+
+int benchMain(const BenchOptions &o, const char *argv0) {
+  std::vector<long long> sizes;
+  try {
+    sizes = parseSizes(o.sizes);
+  } catch (const std::exception &) {
+    std::cerr << "icedem: error: --particles " << o.sizes << ": expected numbers separated by commas\n";
+    return kExitBadInput;
+  }
+  if (sizes.empty() || o.batch < 1 || o.batch > kMaxWalls || o.steps < 10) {
+    std::cerr << "icedem: error: bench needs sizes, --batch in [1, " << kMaxWalls << "] and --steps >= 10\n";
+    return kExitBadInput;
+  }
+  if (!fs::exists(o.casePath)) {
+    std::cerr << "icedem: error: " << o.casePath << ": case file not found\n";
+    return kExitBadInput;
+  }
+  std::vector<std::string> args = {argv0};
+  if (o.threads > 0)
+    args.push_back("--kokkos-threads=" + std::to_string(o.threads));
+  std::vector<char *> argv;
+  for (auto &a : args)
+    argv.push_back(a.data());
+  int argc = int(argv.size());
+  Kokkos::initialize(argc, argv.data());
+  int status = kExitOk;
+  {
+    fs::create_directories(o.outDir);
+    const fs::path csv = fs::path(o.outDir) / "bench.csv";
+    const bool fresh = !fs::exists(csv);
+    std::ofstream out(csv, std::ios::app);
+    if (fresh)
+      out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
+             "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
+             "us_per_step,kernel_us_per_step\n";
+    const std::string backend = Kokkos::DefaultExecutionSpace::name();
+    const int threads = Kokkos::DefaultExecutionSpace::concurrency();
+    std::printf("%-8s %4s %10s %10s %8s %11s %11s %9s %9s %8s\n", "backend", "K", "particles", "bonds", "steps",
+                "p-steps/s", "b-steps/s", "B/part", "GB/s", "us/step");
+    for (long long target : sizes) {
+      // The HSVA sheet (D = 32 mm, hexagonal) of about target / batch particles, 3.5 : 2.8 like
+      // the tank's, the cone 0.5 mm clear of its x+ edge and towed into it at 0.38 m/s.
+      const double D = 0.032, perCase = double(target) / double(o.batch);
+      const double L = std::sqrt(perCase * 0.8660254 * D * D / 0.8), W = 0.8 * L;
+      std::vector<std::string> sets = o.sets;
+      auto num = [](double v) {
+        std::ostringstream s;
+        s.precision(12);
+        s << v;
+        return s.str();
+      };
+      sets.insert(sets.end(), {"plate.length=" + num(L), "plate.width=" + num(W),
+                               "structure.position=[" + num(L + 0.3295) + "," + num(0.5 * W) + ",0.0]",
+                               "run.snapshot_interval=0", "run.checkpoint_interval=0"});
+      Scene merged;
+      SimParams params;
+      std::vector<Placement> at;
+      std::vector<StructureModel> structures;
+      std::vector<Vec3> towing;
+      try {
+        for (int k = 0; k < o.batch; ++k) {
+          const CaseConfig config = loadCase(o.casePath, sets);
+          const Scene scene = buildScene(config);
+          if (k == 0)
+            params = buildParams(config, scene);
+          at.push_back(appendSideBySide(merged, scene, o.casePath, o.batch > 1));
+          const StructureConfig &sc = config.structure;
+          structures.push_back(StructureModel::singleMass(sc.mass, sc.dampingRatio, sc.stiffness, params.dt));
+          towing.push_back(sc.motion == "towed" ? Vec3{sc.velocity[0], sc.velocity[1], sc.velocity[2]} : Vec3{});
+        }
+      } catch (const ConfigError &e) {
+        std::cerr << "icedem: error: " << e.what() << "\n";
+        status = kExitBadInput;
+        break;
+      }
+      const long long before = Simulation::deviceBytesInUse();
+      Simulation sim(params, merged);
+      sim.timers().enabled = false;
+      auto step = [&] {
+        sim.step();
+        for (int k = 0; k < o.batch; ++k) {
+          const int wall = at[k].firstWall; // the structure is each case's only wall
+          const double *f = sim.wallForces().data() + 3 * wall;
+          structures[k].step(Eigen::Vector3d(f[0], f[1], f[2]));
+          const Eigen::Vector3d u = structures[k].displacement(), du = structures[k].velocity();
+          sim.setWallMotion(wall, sim.time() * towing[k] + Vec3{u[0], u[1], u[2]},
+                            towing[k] + Vec3{du[0], du[1], du[2]});
+        }
+      };
+      // Warm-up: the cone reaches the ice (0.5 mm at 0.38 m/s: about 420 steps) and the first
+      // sort and list rebuilds are done.
+      for (int s = 0; s < o.warmup; ++s)
+        step();
+      Kokkos::fence();
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int s = 0; s < o.steps; ++s)
+        step();
+      Kokkos::fence();
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const long long used = Simulation::deviceBytesInUse();
+      // Kernel times: a shorter pass with a fence after each kernel (slower on a GPU; kept apart).
+      const int timed = std::max(10, o.steps / 5);
+      sim.timers().enabled = true;
+      for (int s = 0; s < timed; ++s)
+        step();
+      std::ostringstream kernels;
+      bool first = true;
+      for (const auto &[label, secs] : sim.timers().seconds()) {
+        if (label == "icedem::sort_by_cell" || label == "icedem::contact_candidates")
+          continue; // rebuilds happen now and then: their share is in the total, not per step
+        kernels << (first ? "" : " ") << label.substr(8) << "=" << 1e6 * secs / timed;
+        first = false;
+      }
+      const double n = sim.particleCount();
+      const double bonds = double(sim.intactBonds());
+      const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
+      const double traffic =
+          trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch);
+      const double stateB = double(sim.stateBytes()) / n;
+      const double deviceB = before >= 0 && used >= 0 ? double(used - before) / n : stateB;
+      const double gbps = traffic * pps / 1e9;
+      std::printf("%-8s %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.1f %8.1f\n", backend.c_str(), o.batch, n, bonds,
+                  o.steps, pps, bps, deviceB, gbps, 1e6 * seconds / o.steps);
+      std::fflush(stdout);
+      out << o.label << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << "," << o.steps
+          << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic << ","
+          << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "\n";
+      out.flush();
+    }
+  }
+  Kokkos::finalize();
+  return status;
+}
+
+} // namespace icedem
