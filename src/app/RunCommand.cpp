@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <fstream>
 #include <iostream>
@@ -752,20 +753,58 @@ int runMain(const RunOptions &options, const char *argv0) {
   return status;
 }
 
+namespace {
+/// Every column of a loads.csv (header line of names, then rows of numbers).
+std::map<std::string, std::vector<double>> readLoadsCsv(const std::string &path) {
+  std::ifstream in(path);
+  if (!in)
+    throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(line);
+    std::string name;
+    while (std::getline(ss, name, ','))
+      names.push_back(name);
+  }
+  std::map<std::string, std::vector<double>> cols;
+  long long row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty())
+      continue;
+    std::stringstream ss(line);
+    std::string cell;
+    for (size_t c = 0; c < names.size(); ++c) {
+      if (!std::getline(ss, cell, ','))
+        throw std::runtime_error(path + ":" + std::to_string(row) + ": fewer values than columns");
+      cols[names[c]].push_back(std::stod(cell));
+    }
+  }
+  return cols;
+}
+} // namespace
+
 int analyzeMain(const std::string &path) {
   try {
-    const auto t = readLoadColumn(path, "time_s");
-    const std::vector<std::string> names = loadColumnNames(path);
-    auto hasLoadColumn = [&](const std::string &, const std::string &c) {
-      return std::find(names.begin(), names.end(), c) != names.end();
-    };
+    // loads.h5, or loads.csv (the same columns as text)
+    const bool csv = fs::path(path).extension() == ".csv";
+    std::map<std::string, std::vector<double>> cols;
+    if (csv)
+      cols = readLoadsCsv(path);
+    else
+      for (const auto &name : loadColumnNames(path))
+        cols[name] = readLoadColumn(path, name);
+    if (!cols.count("time_s"))
+      throw std::runtime_error(path + " has no time_s column");
     JsonObject out;
     out.add("file", path);
     for (const auto &[column, suffix] : {std::pair<std::string, std::string>{"structure_Fx_N", ""},
                                          {"structure_Fz_N", "_z"},
                                          {"structure_support_Fx_N", "_support"}})
-      if (hasLoadColumn(path, column))
-        addLoadStatistics(out, analyzeLoad(t, readLoadColumn(path, column)), suffix);
+      if (cols.count(column))
+        addLoadStatistics(out, analyzeLoad(cols["time_s"], cols[column]), suffix);
     std::cout << out.str() << "\n";
   } catch (const std::exception &e) {
     std::cerr << "icedem: error: " << e.what() << "\n";

@@ -40,8 +40,9 @@ int main(int argc, char **argv) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 
   std::string loadsPath;
-  auto *analyzeCmd = app.add_subcommand("analyze", "load statistics (F0, Fb, Fc, mean, std, frequency) of loads.h5");
-  analyzeCmd->add_option("loads", loadsPath, "loads.h5 of a finished run")->required()->check(CLI::ExistingFile);
+  auto *analyzeCmd =
+      app.add_subcommand("analyze", "load statistics (F0, Fb, Fc, mean, std, frequency) of loads.h5 or loads.csv");
+  analyzeCmd->add_option("loads", loadsPath, "loads.h5 (or loads.csv) of a run")->required()->check(CLI::ExistingFile);
 
   int infoThreads = 0;
   auto *infoCmd = app.add_subcommand("info", "Kokkos version, backend, threads and device");
