@@ -72,7 +72,7 @@ struct ClosingKernel {
       const int id = ps.id(i);
       Vec3 fw, tw;
       for (int k = 0; k < s.nWalls; ++k) {
-        const Wall wall = walls(k);
+        const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
         if (id < wall.idBegin || id >= wall.idEnd)
           continue;
         const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
