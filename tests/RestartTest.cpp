@@ -104,3 +104,21 @@ TEST(Restart, OnlyRunSettingsMayChange) {
   EXPECT_NE(readFile(out / "err.txt").find("only run.* settings"), std::string::npos);
   fs::remove_all(out);
 }
+
+// --wall-limit: a job with a time slot stops itself in time, with a checkpoint to continue from.
+TEST(Restart, WallLimitStopsWithACheckpoint) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_wall_limit_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string cmd = icedemBinary() + " run " + sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink +
+                          " --set run.end_time=5.0 --wall-limit 1.0 -q -o " + out.string() + " > /dev/null 2>&1";
+  const int raw = std::system(cmd.c_str());
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(WEXITSTATUS(raw), 4);
+  EXPECT_LT(seconds, 30.0); // 5 s of simulated time would take minutes
+  EXPECT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const std::string s = readFile(out / "summary.json");
+  EXPECT_NE(s.find("\"interrupted\""), std::string::npos);
+  EXPECT_LT(jsonNumber(s, "simulated_time_s"), 5.0);
+  fs::remove_all(out);
+}

@@ -14,6 +14,7 @@ struct RunOptions {
   std::string outDir;                 ///< empty: runs/<case name>; a batch: DIR/<case name> for each
   std::vector<std::string> sets;      ///< key=value overrides
   std::string restartDir;             ///< continue the run in this folder from its checkpoint.h5
+  double wallLimit = 0.0;             ///< > 0: after this many seconds of wall time, checkpoint and stop (exit 4)
   int threads = 0;                    ///< 0: the backend's default
   bool quiet = false;                 ///< no progress line
 };

@@ -589,7 +589,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (auto &c : cases)
       allDoneAtStart = allDoneAtStart && c->done;
     while (sim.steps() < runSteps && !stop && !allDoneAtStart) {
-      if (gStopRequested) {
+      if (gStopRequested || (options.wallLimit > 0 && wallSeconds() >= options.wallLimit)) {
         interrupted = stop = true;
         break;
       }
@@ -677,7 +677,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         caseStatus = "unstable";
       else if (interrupted && !c.done) {
         caseStatus = "interrupted";
-        message = "stopped by a signal at step " + std::to_string(sim.steps()) +
+        message = "stopped (a signal or --wall-limit) at step " + std::to_string(sim.steps()) +
                   "; continue with icedem run --restart " + root.string();
       } else if (stop && !c.done) {
         caseStatus = "stopped";
