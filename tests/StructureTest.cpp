@@ -108,11 +108,10 @@ TEST(RevolutionContact, CylinderAndCones) {
   EXPECT_NEAR(k.normal.x, -1.0, 1e-12); // from the centre towards the wall, so the force points +x
 }
 
-// Combined cone: downward 45 deg below the junction at z = -0.1, upward 60 deg above it, waterline
-// radius 0.3 on the upward part, column radius 0.1. Upper neck where the upward cone meets the
-// column: z_n = z_j + (R_j - 0.1) tan 60. A sphere in the concave corner of that neck touches the
-// nearer of the two faces.
-TEST(RevolutionContact, CombinedConeNeck) {
+namespace {
+/// The combined cone of the neck tests: 0.6 m at the waterline, 0.2 m column, 60 / 45 deg,
+/// junction at z = -0.1 m, from z = -1 to 1 m.
+StructureConfig combinedCone() {
   StructureConfig c;
   c.shape = "combined_cone";
   c.waterlineDiameter = 0.6;
@@ -122,6 +121,16 @@ TEST(RevolutionContact, CombinedConeNeck) {
   c.junction = -0.1;
   c.top = 1.0;
   c.bottom = -1.0;
+  return c;
+}
+} // namespace
+
+// Combined cone: downward 45 deg below the junction at z = -0.1, upward 60 deg above it, waterline
+// radius 0.3 on the upward part, column radius 0.1. Upper neck where the upward cone meets the
+// column: z_n = z_j + (R_j - 0.1) tan 60. A sphere in the concave corner of that neck touches the
+// nearer of the two faces.
+TEST(RevolutionContact, CombinedConeNeck) {
+  const StructureConfig c = combinedCone();
   const double t60 = std::tan(M_PI / 3), Rj = 0.3 + 0.1 / t60, zn = -0.1 + (Rj - 0.1) * t60;
   const Wall w = revolution(c);
   ASSERT_EQ(w.profilePoints, 7);
@@ -149,15 +158,7 @@ TEST(RevolutionContact, CombinedConeNeck) {
 // sphere centres around a combined cone (inside, near and far), the contact with bounds equals
 // the one without, bit for bit, and some of the centres touch.
 TEST(RevolutionContact, BoundingCylinderRejectsOnlyNonContacts) {
-  StructureConfig c;
-  c.shape = "combined_cone";
-  c.waterlineDiameter = 0.6;
-  c.columnDiameter = 0.2;
-  c.upwardAngle = 60.0;
-  c.downwardAngle = 45.0;
-  c.junction = -0.1;
-  c.top = 1.0;
-  c.bottom = -1.0;
+  const StructureConfig c = combinedCone();
   const Wall plain = revolution(c);
   Wall bounded = plain;
   setRevolutionBounds(bounded);

@@ -244,23 +244,27 @@ void Simulation::step() {
 namespace {
 
 // Views to and from flat host vectors in (i, j, k) order, whatever the layout.
+template <class H, class F> void forEachElement(const H &h, F &&f) {
+  for (size_t i = 0; i < h.extent(0); ++i) {
+    if constexpr (H::rank == 1) {
+      f(h(i));
+    } else {
+      for (size_t j = 0; j < h.extent(1); ++j) {
+        if constexpr (H::rank == 2)
+          f(h(i, j));
+        else
+          for (size_t k = 0; k < h.extent(2); ++k)
+            f(h(i, j, k));
+      }
+    }
+  }
+}
+
 template <class T, class V> std::vector<T> flatten(const V &view) {
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
   std::vector<T> out;
   out.reserve(h.size());
-  if constexpr (V::rank == 1) {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      out.push_back(T(h(i)));
-  } else if constexpr (V::rank == 2) {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      for (size_t j = 0; j < h.extent(1); ++j)
-        out.push_back(T(h(i, j)));
-  } else {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      for (size_t j = 0; j < h.extent(1); ++j)
-        for (size_t k = 0; k < h.extent(2); ++k)
-          out.push_back(T(h(i, j, k)));
-  }
+  forEachElement(h, [&](const auto &e) { out.push_back(T(e)); });
   return out;
 }
 
@@ -271,50 +275,66 @@ template <class T, class V> void unflatten(const std::vector<T> &in, const V &vi
                              std::to_string(h.size()) + " (another case or build?)");
   size_t c = 0;
   using E = typename V::non_const_value_type;
-  if constexpr (V::rank == 1) {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      h(i) = E(in[c++]);
-  } else if constexpr (V::rank == 2) {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      for (size_t j = 0; j < h.extent(1); ++j)
-        h(i, j) = E(in[c++]);
-  } else {
-    for (size_t i = 0; i < h.extent(0); ++i)
-      for (size_t j = 0; j < h.extent(1); ++j)
-        for (size_t k = 0; k < h.extent(2); ++k)
-          h(i, j, k) = E(in[c++]);
-  }
+  forEachElement(h, [&](auto &e) { e = E(in[c++]); });
   Kokkos::deep_copy(view, h);
 }
 
 } // namespace
 
+namespace {
+// Where each element type of the state goes in a checkpoint.
+template <class T> auto &checkpointEntries(CheckpointData &c) {
+  if constexpr (std::is_floating_point_v<T>)
+    return c.doubles;
+  else if constexpr (sizeof(T) == 1)
+    return c.bytes;
+  else
+    return c.ints;
+}
+template <class T> const auto &checkpointEntry(const CheckpointData &c, const std::string &name) {
+  if constexpr (std::is_floating_point_v<T>)
+    return c.d(name);
+  else if constexpr (sizeof(T) == 1)
+    return c.b(name);
+  else
+    return c.i(name);
+}
+} // namespace
+
+template <class F> void Simulation::visitStateArrays(F &&f) const {
+  const ParticleState &ps = particles_;
+  f("x", ps.x);
+  f("v", ps.v);
+  f("w", ps.w);
+  f("f", ps.f);
+  f("t", ps.t);
+  f("x_ref", ps.xRef);
+  f("radius", ps.radius);
+  f("mass", ps.mass);
+  f("inertia", ps.inertia);
+  f("id", ps.id);
+  f("flags", ps.flags);
+  f("bond_partner", bonds_.partner);
+  f("bond_intact", bonds_.intact);
+  f("bond_rest_length", bonds_.restLength);
+  f("bond_shear", bonds_.shear);
+  f("bond_bending", bonds_.bending);
+  f("bond_twist", bonds_.twist);
+  f("contact_count", contacts_.count);
+  f("contact_partner", contacts_.partner);
+  f("contact_partner_id", contacts_.partnerId);
+  f("contact_history", contacts_.history);
+  f("wall_history", contacts_.wallHistory);
+}
+
 void Simulation::saveState(CheckpointData &out, const std::string &prefix) const {
   const std::string p = prefix + "/";
-  const ParticleState &ps = particles_;
-  out.ints[p + "sizes"] = {ps.n, bonds_.capacity, contacts_.capacity, nWalls_};
-  out.doubles[p + "x"] = flatten<double>(ps.x);
-  out.doubles[p + "v"] = flatten<double>(ps.v);
-  out.doubles[p + "w"] = flatten<double>(ps.w);
-  out.doubles[p + "f"] = flatten<double>(ps.f);
-  out.doubles[p + "t"] = flatten<double>(ps.t);
-  out.doubles[p + "x_ref"] = flatten<double>(ps.xRef);
-  out.doubles[p + "radius"] = flatten<double>(ps.radius);
-  out.doubles[p + "mass"] = flatten<double>(ps.mass);
-  out.doubles[p + "inertia"] = flatten<double>(ps.inertia);
-  out.ints[p + "id"] = flatten<long long>(ps.id);
-  out.ints[p + "flags"] = flatten<long long>(ps.flags);
-  out.ints[p + "bond_partner"] = flatten<long long>(bonds_.partner);
-  out.bytes[p + "bond_intact"] = flatten<unsigned char>(bonds_.intact);
-  out.doubles[p + "bond_rest_length"] = flatten<double>(bonds_.restLength);
-  out.doubles[p + "bond_shear"] = flatten<double>(bonds_.shear);
-  out.doubles[p + "bond_bending"] = flatten<double>(bonds_.bending);
-  out.doubles[p + "bond_twist"] = flatten<double>(bonds_.twist);
-  out.ints[p + "contact_count"] = flatten<long long>(contacts_.count);
-  out.ints[p + "contact_partner"] = flatten<long long>(contacts_.partner);
-  out.ints[p + "contact_partner_id"] = flatten<long long>(contacts_.partnerId);
-  out.doubles[p + "contact_history"] = flatten<double>(contacts_.history);
-  out.doubles[p + "wall_history"] = flatten<double>(contacts_.wallHistory);
+  out.ints[p + "sizes"] = {particles_.n, bonds_.capacity, contacts_.capacity, nWalls_};
+  visitStateArrays([&](const char *name, const auto &view) {
+    using E = typename std::decay_t<decltype(view)>::non_const_value_type;
+    auto &entries = checkpointEntries<E>(out);
+    entries[p + name] = flatten<typename std::decay_t<decltype(entries)>::mapped_type::value_type>(view);
+  });
   out.doubles[p + "scalars"] = {time_, nextDisplacement2_};
   out.ints[p + "counters"] = {steps_, bondsInitial_, rebuilds_, sorts_, lastSortStep_};
   out.doubles[p + "wall_force"] = wallForce_;
@@ -341,29 +361,10 @@ void Simulation::loadState(const CheckpointData &in, const std::string &prefix) 
     bonds_.allocate(n, int(sizes[1]));
   if (int(sizes[2]) != contacts_.capacity)
     contacts_.allocate(n, int(sizes[2]), nWalls_);
-  ParticleState &ps = particles_;
-  unflatten(in.d(p + "x"), ps.x, "x");
-  unflatten(in.d(p + "v"), ps.v, "v");
-  unflatten(in.d(p + "w"), ps.w, "w");
-  unflatten(in.d(p + "f"), ps.f, "f");
-  unflatten(in.d(p + "t"), ps.t, "t");
-  unflatten(in.d(p + "x_ref"), ps.xRef, "x_ref");
-  unflatten(in.d(p + "radius"), ps.radius, "radius");
-  unflatten(in.d(p + "mass"), ps.mass, "mass");
-  unflatten(in.d(p + "inertia"), ps.inertia, "inertia");
-  unflatten(in.i(p + "id"), ps.id, "id");
-  unflatten(in.i(p + "flags"), ps.flags, "flags");
-  unflatten(in.i(p + "bond_partner"), bonds_.partner, "bond_partner");
-  unflatten(in.b(p + "bond_intact"), bonds_.intact, "bond_intact");
-  unflatten(in.d(p + "bond_rest_length"), bonds_.restLength, "bond_rest_length");
-  unflatten(in.d(p + "bond_shear"), bonds_.shear, "bond_shear");
-  unflatten(in.d(p + "bond_bending"), bonds_.bending, "bond_bending");
-  unflatten(in.d(p + "bond_twist"), bonds_.twist, "bond_twist");
-  unflatten(in.i(p + "contact_count"), contacts_.count, "contact_count");
-  unflatten(in.i(p + "contact_partner"), contacts_.partner, "contact_partner");
-  unflatten(in.i(p + "contact_partner_id"), contacts_.partnerId, "contact_partner_id");
-  unflatten(in.d(p + "contact_history"), contacts_.history, "contact_history");
-  unflatten(in.d(p + "wall_history"), contacts_.wallHistory, "wall_history");
+  visitStateArrays([&](const char *name, const auto &view) {
+    using E = typename std::decay_t<decltype(view)>::non_const_value_type;
+    unflatten(checkpointEntry<E>(in, p + name), view, name);
+  });
   const auto &scalars = in.d(p + "scalars");
   time_ = scalars.at(0);
   nextDisplacement2_ = scalars.at(1);

@@ -113,6 +113,8 @@ public:
 private:
   /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick).
   void computeForces(double atTime, bool kick);
+  /// Calls f(name, view) for every state array a checkpoint holds (one list for save and load).
+  template <class F> void visitStateArrays(F &&f) const;
 
   SimParams params_;
   ParticleState particles_;
