@@ -4,8 +4,10 @@
 #include "../config/CaseConfig.hpp"
 #include "../geometry/Builders.hpp"
 #include "../sim/Simulation.hpp"
+#include "../sim/StructureCoupling.hpp"
 #include "../structure/StructureModel.hpp"
 #include "Commands.hpp"
+#include "KokkosSession.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -65,14 +67,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
     std::cerr << "icedem: error: " << o.casePath << ": case file not found\n";
     return kExitBadInput;
   }
-  std::vector<std::string> args = {argv0};
-  if (o.threads > 0)
-    args.push_back("--kokkos-threads=" + std::to_string(o.threads));
-  std::vector<char *> argv;
-  for (auto &a : args)
-    argv.push_back(a.data());
-  int argc = int(argv.size());
-  Kokkos::initialize(argc, argv.data());
+  KokkosSession kokkos(o.threads, argv0);
   int status = kExitOk;
   {
     fs::create_directories(o.outDir);
@@ -128,14 +123,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       sim.timers().enabled = false;
       auto step = [&] {
         sim.step();
-        for (int k = 0; k < o.batch; ++k) {
-          const int wall = at[k].firstWall; // the structure is each case's only wall
-          const double *f = sim.wallForces().data() + 3 * wall;
-          structures[k].step(Eigen::Vector3d(f[0], f[1], f[2]));
-          const Eigen::Vector3d u = structures[k].displacement(), du = structures[k].velocity();
-          sim.setWallMotion(wall, sim.time() * towing[k] + Vec3{u[0], u[1], u[2]},
-                            towing[k] + Vec3{du[0], du[1], du[2]});
-        }
+        for (int k = 0; k < o.batch; ++k) // the structure is each case's only wall
+          advanceStructure(sim, at[k].firstWall, structures[k], towing[k]);
       };
       // Warm-up: the cone reaches the ice (0.5 mm at 0.38 m/s: about 420 steps) and the first
       // sort and list rebuilds are done.
@@ -178,7 +167,6 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       out.flush();
     }
   }
-  Kokkos::finalize();
   return status;
 }
 

@@ -10,6 +10,8 @@
 #include "../structure/StructureModel.hpp"
 #include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
+#include "../sim/StructureCoupling.hpp"
+#include "KokkosSession.hpp"
 #include "Commands.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -31,22 +33,6 @@ namespace icedem {
 namespace fs = std::filesystem;
 
 namespace {
-
-/// Kokkos for the duration of a command, with the requested host thread count.
-struct KokkosSession {
-  std::vector<std::string> args;
-  std::vector<char *> argv;
-  KokkosSession(int threads, const char *argv0) {
-    args.push_back(argv0);
-    if (threads > 0)
-      args.push_back("--kokkos-threads=" + std::to_string(threads));
-    for (auto &a : args)
-      argv.push_back(a.data());
-    int argc = int(argv.size());
-    Kokkos::initialize(argc, argv.data());
-  }
-  ~KokkosSession() { Kokkos::finalize(); }
-};
 
 std::string backendName() { return ExecSpace::name(); }
 
@@ -157,6 +143,7 @@ struct CaseRun {
   TimeStepBound bound;
   fs::path out;
   int firstParticle = 0, nParticles = 0, firstWall = 0;
+  double shiftY = 0.0; ///< where the batch put the scene along y
   long long totalSteps = 0, recordEvery = 1, snapshotEvery = 0, stepsDone = 0;
   int structureWall = -1, loader = -1; // global wall indices
   Vec3 towing;
@@ -171,7 +158,6 @@ struct CaseRun {
   std::unique_ptr<SnapshotsFile> snapshots;
   std::string failure;
   bool done = false;
-  double wallAtDone = 0.0;
   std::string casePath; ///< the case file as given (a restart reads the resolved copy)
   fs::path relDir;      ///< its folder relative to the run folder (checkpoint.h5 is there)
 
@@ -270,6 +256,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         c.firstParticle = at.firstParticle;
         c.nParticles = int(c.scene.particles.size());
         c.firstWall = at.firstWall;
+        c.shiftY = at.shiftY;
         merged.beamExtents = c.scene.beamExtents;
       }
       if (int(merged.walls.size()) > kMaxWalls)
@@ -413,14 +400,9 @@ int runMain(const RunOptions &options, const char *argv0) {
       }
     }
 
-    auto moveStructure = [&](CaseRun &c) {
-      const Eigen::Vector3d u = c.structure->displacement(), du = c.structure->velocity();
-      sim.setWallMotion(c.structureWall, sim.time() * c.towing + Vec3{u[0], u[1], u[2]},
-                        c.towing + Vec3{du[0], du[1], du[2]});
-    };
     for (auto &c : cases)
       if (c->structureWall >= 0)
-        moveStructure(*c);
+        placeStructure(sim, c->structureWall, *c->structure, c->towing);
 
     // A restart: the engine and every case exactly as they were when the checkpoint was taken.
     double wallBefore = 0.0; // wall time of the earlier parts of the run
@@ -497,8 +479,9 @@ int runMain(const RunOptions &options, const char *argv0) {
       ++c.wallForceSteps;
     };
     auto record = [&](CaseRun &c, const Diagnostics &d) {
+      const long long intact = sim.intactBonds(c.firstParticle, c.idEnd());
       std::vector<double> row = {sim.time(), double(sim.steps()), d.kineticTranslation + d.kineticRotation, d.maxSpeed,
-                                 double(sim.intactBonds(c.firstParticle, c.idEnd()))};
+                                 double(intact)};
       std::vector<double> wf(sim.wallForces().begin() + 3 * c.firstWall,
                              sim.wallForces().begin() + 3 * (c.firstWall + c.nWalls()));
       if (c.wallForceSteps > 0)
@@ -530,8 +513,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         const double displacement = c.config.bending.speed * sim.time();
         row.push_back(displacement);
         const int k = c.loader - c.firstWall;
-        c.bendingTest->add(displacement, wf[3 * k + 2],
-                           (long long)c.scene.bonds.size() - sim.intactBonds(c.firstParticle, c.idEnd()));
+        c.bendingTest->add(displacement, wf[3 * k + 2], (long long)c.scene.bonds.size() - intact);
       }
       for (size_t q = 0; q < row.size(); ++q)
         c.loads << (q ? "," : "") << row[q];
@@ -548,8 +530,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (!c->snapshots)
           c->snapshots =
               std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(), (c->out / "snapshots.xdmf").string());
-        const double shift =
-            merged.particles.empty() ? 0.0 : merged.particles[c->firstParticle].x.y - c->scene.particles[0].x.y;
+        const double shift = c->shiftY;
         SnapshotData d;
         d.time = sim.time();
         for (int i = c->firstParticle; i < c->idEnd(); ++i) {
@@ -605,11 +586,8 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (c.done)
           continue;
         accumulateWallForces(c);
-        if (c.structureWall >= 0) {
-          const double *wf = sim.wallForces().data() + 3 * c.structureWall;
-          c.structure->step(Eigen::Vector3d(wf[0], wf[1], wf[2]));
-          moveStructure(c);
-        }
+        if (c.structureWall >= 0)
+          advanceStructure(sim, c.structureWall, *c.structure, c.towing);
         c.stepsDone = sim.steps();
         if (sim.steps() % c.recordEvery == 0 || sim.steps() == c.totalSteps) {
           const Diagnostics d = sim.diagnostics(c.firstParticle, c.idEnd());
@@ -636,8 +614,6 @@ int runMain(const RunOptions &options, const char *argv0) {
           snapshotsDue.push_back(&c);
         if (sim.steps() >= c.totalSteps)
           c.done = true;
-        if (c.done)
-          c.wallAtDone = wallSeconds();
         allDone = allDone && c.done;
       }
       snapshot(snapshotsDue);
