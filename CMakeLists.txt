@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(ICEDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ICEDEM_ENABLE_MPI "MPI domain decomposition (icedem run under mpirun: one slab per rank)" OFF)
 # sqrt without the errno branch (the code never relies on errno from math functions).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 
@@ -47,8 +48,19 @@ target_include_directories(icedem_config PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(icedem_config PUBLIC ${HDF5_C_LIBRARIES})
 icedem_host_only(src/config/CaseFile.cpp src/io/LoadsFile.cpp src/io/SnapshotsFile.cpp src/io/Checkpoint.cpp)
 
+add_library(icedem_parallel STATIC src/parallel/Comm.cpp)
+target_include_directories(icedem_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+icedem_host_only(src/parallel/Comm.cpp)
+if(ICEDEM_ENABLE_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_link_libraries(icedem_parallel PUBLIC MPI::MPI_C)
+  target_compile_definitions(icedem_parallel PUBLIC ICEDEM_HAVE_MPI=1)
+  message(STATUS "icedem: MPI ${MPI_C_VERSION} (domain decomposition on)")
+endif()
+
 add_library(icedem_core STATIC
   src/sim/Simulation.cpp
+  src/sim/Distributed.cpp
   src/geometry/Builders.cpp
   src/analysis/ThreePointBending.cpp
   src/analysis/LoadAnalysis.cpp
@@ -56,7 +68,7 @@ add_library(icedem_core STATIC
   src/app/RunCommand.cpp
   src/app/BenchCommand.cpp)
 target_include_directories(icedem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config Eigen3::Eigen)
+target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config icedem_parallel Eigen3::Eigen)
 
 add_executable(icedem src/app/main.cpp)
 target_link_libraries(icedem PRIVATE icedem_core CLI11::CLI11)

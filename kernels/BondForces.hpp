@@ -28,7 +28,7 @@ KOKKOS_INLINE_FUNCTION BondPair canonicalPair(const ParticleState &ps, int a, in
 inline void computeBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law, double dt) {
   const int cap = bs.capacity;
   Kokkos::parallel_for(
-      "icedem::bonds", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+      "icedem::bonds", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         Vec3 f, t;
         const int idI = ps.id(i);
         for (int s = 0; s < cap; ++s) {
@@ -71,7 +71,7 @@ inline long long countIntactBondRows(const ParticleState &ps, const BondState &b
   const int cap = bs.capacity;
   long long total = 0;
   Kokkos::parallel_reduce(
-      "icedem::count_bonds", RangePolicy(0, ps.n),
+      "icedem::count_bonds", RangePolicy(0, ps.nOwned),
       KOKKOS_LAMBDA(const int i, long long &sum) {
         if (ps.id(i) < idBegin || ps.id(i) >= idEnd)
           return;

@@ -1,14 +1,22 @@
 #pragma once
 /// \brief The last kernel of a step ("icedem::walls_water_kick"): per particle, the water force,
 /// the wall and structure contacts, the second half kick, and the displacement that the next
-/// drift will give, all in one pass. It reduces the reaction force on every wall (3 doubles per
-/// wall, summed) and the largest squared displacement since the last contact-list build that the
-/// particles will have after the next drift (one double, maximum). The host reads this one array
-/// per step: the structure's load and the rebuild decision of the next step cost one round trip.
+/// drift will give, all in one pass. It reduces the reaction force on every wall (3 sums per
+/// wall) and the largest squared displacement since the last contact-list build that the
+/// particles will have after the next drift (a maximum). The host reads this one array per step:
+/// the structure's load and the rebuild decision of the next step cost one round trip.
+///
+/// The wall forces are summed in fixed point (integers of kForceQuantum = 2^-24 N): an integer
+/// sum does not depend on its order, so the load on the structure, and with it the whole
+/// trajectory, is the same bit for bit on any number of threads or MPI ranks. The quantum is
+/// 6e-8 N per particle contact; the largest sum it holds is 5e11 N.
 ///
 /// Each thread reads and writes only its own particle (walls and water are one-body forces), so
 /// the kick may update the velocity in the same pass without a race.
 #include "Reduce.hpp"
+#include "State.hpp"
+
+#include <cstring>
 #include "State.hpp"
 #include "models/ContactLaw.hpp"
 #include "models/WaterLaw.hpp"
@@ -17,6 +25,20 @@ namespace icedem {
 
 /// \brief Most walls of a case.
 constexpr int kMaxWalls = 8;
+/// \brief Newtons per unit of the fixed-point wall-force sums.
+constexpr double kForceQuantum = 1.0 / 16777216.0;
+
+/// \brief The bits of a non-negative double as an integer, whose order is the double's order.
+KOKKOS_INLINE_FUNCTION long long doubleBits(double v) {
+  long long b;
+  memcpy(&b, &v, sizeof b);
+  return b;
+}
+KOKKOS_INLINE_FUNCTION double bitsDouble(long long b) {
+  double v;
+  memcpy(&v, &b, sizeof v);
+  return v;
+}
 
 /// \brief Where every wall is now: its displacement from its reference point, and its velocity
 /// (kinematic walls: velocity x time; a structure: its dynamic state). Passed by value.
@@ -38,7 +60,9 @@ struct ClosingSettings {
 };
 
 struct ClosingKernel {
-  using value_type = double[];
+  /// 3 force sums per wall in fixed point, then the largest squared displacement as the bits of
+  /// a non-negative double.
+  using value_type = long long[];
   unsigned value_count; ///< 3 per wall + 1
   ParticleState ps;
   ContactState cs;
@@ -47,7 +71,7 @@ struct ClosingKernel {
 
   KOKKOS_INLINE_FUNCTION void init(value_type v) const {
     for (unsigned k = 0; k < value_count; ++k)
-      v[k] = 0.0;
+      v[k] = 0;
   }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
@@ -57,6 +81,7 @@ struct ClosingKernel {
     if (src[last] > dst[last])
       dst[last] = src[last];
   }
+  KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return llround(f / kForceQuantum); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     const int flag = ps.flags(i);
     const Vec3 x = load3(ps.x, i);
@@ -87,9 +112,9 @@ struct ClosingKernel {
         store3(cs.wallHistory, i, k, cf.history);
         fw += cf.forceOnA;
         tw += cf.torqueOnA;
-        out[3 * k + 0] -= cf.forceOnA.x;
-        out[3 * k + 1] -= cf.forceOnA.y;
-        out[3 * k + 2] -= cf.forceOnA.z;
+        out[3 * k + 0] -= quantize(cf.forceOnA.x);
+        out[3 * k + 1] -= quantize(cf.forceOnA.y);
+        out[3 * k + 2] -= quantize(cf.forceOnA.z);
       }
       f += fw;
       t += tw;
@@ -113,23 +138,20 @@ struct ClosingKernel {
       xNext = x + s.dt * s.driveVelocity;
     }
     const Vec3 d = xNext - load3(ps.xRef, i);
-    const double d2 = dot(d, d);
+    const long long d2 = doubleBits(dot(d, d));
     const unsigned last = value_count - 1;
     if (d2 > out[last])
       out[last] = d2;
   }
 };
 
-/// \brief Runs the closing kernel. `reaction` receives 3 doubles per wall; returns the largest
-/// squared displacement since the last build that the next drift will give.
-inline double closeStep(const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                        const ClosingSettings &settings, double *reaction) {
-  double packed[3 * kMaxWalls + 1];
+/// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
+/// kForceQuantum), then the bits of the largest squared displacement since the last build that
+/// the next drift will give (bitsDouble turns them back).
+inline void closeStep(const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                      const ClosingSettings &settings, long long *packed) {
   ClosingKernel k{(unsigned)(3 * settings.nWalls + 1), ps, cs, walls, settings};
-  Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.n), k, packed);
-  for (int c = 0; c < 3 * settings.nWalls; ++c)
-    reaction[c] = packed[c];
-  return packed[3 * settings.nWalls];
+  Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
 }
 
 } // namespace icedem

@@ -42,7 +42,7 @@ inline void computeContactForces(const ParticleState &ps, const BondState &bs, c
                                  const ContactLaw &law, double dt) {
   const int cap = cs.capacity;
   Kokkos::parallel_for(
-      "icedem::contacts", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+      "icedem::contacts", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         Vec3 f, t;
         const int count = cs.count(i) < cap ? cs.count(i) : cap;
         const int idI = ps.id(i);

@@ -64,7 +64,8 @@ struct DiagnosticsKernel {
 /// \brief Diagnostics of the particles with id in [idBegin, idEnd) (all by default).
 inline Diagnostics computeDiagnostics(const ParticleState &ps, int idBegin = 0, int idEnd = 2147483647) {
   double r[11];
-  Kokkos::parallel_reduce("icedem::diagnostics", RangePolicy(0, ps.n), DiagnosticsKernel{11, ps, idBegin, idEnd}, r);
+  Kokkos::parallel_reduce("icedem::diagnostics", RangePolicy(0, ps.nOwned), DiagnosticsKernel{11, ps, idBegin, idEnd},
+                          r);
   Diagnostics d;
   d.kineticTranslation = r[0];
   d.kineticRotation = r[1];
@@ -82,7 +83,7 @@ inline double computePotentialEnergy(const ParticleState &ps, const BondState &b
   double e = 0.0;
   const int bcap = bs.capacity, ccap = cs.capacity;
   Kokkos::parallel_reduce(
-      "icedem::bond_energy", RangePolicy(0, ps.n),
+      "icedem::bond_energy", RangePolicy(0, ps.nOwned),
       KOKKOS_LAMBDA(const int i, double &sum) {
         for (int s = 0; s < bcap; ++s) {
           const int j = bs.partner(i, s);

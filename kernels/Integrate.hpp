@@ -10,7 +10,7 @@ namespace icedem {
 /// the closing kernel (ClosingKernel.hpp), which also predicts the displacement of this drift.
 inline void integrateDrift(const ParticleState &ps, double dt, const Vec3 &gravity, const Vec3 &driveVelocity) {
   Kokkos::parallel_for(
-      "icedem::integrate_drift", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+      "icedem::integrate_drift", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         const int flag = ps.flags(i);
         if (flag == kFixed)
           return;

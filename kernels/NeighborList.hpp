@@ -1,6 +1,9 @@
 #pragma once
 /// \brief Verlet contact candidates from the cell list (kernel "icedem::contact_candidates"):
 /// every pair closer than ri + rj + skin, full list, tangential history carried by partner id.
+/// Each row is ordered by partner id, so that the contact forces of a particle are summed in an
+/// order that depends neither on the cell grid nor on the particle order (sort-by-cell, or how
+/// the sheet is split over MPI ranks).
 #include "SortByCell.hpp"
 
 namespace icedem {
@@ -11,7 +14,6 @@ namespace icedem {
 /// tangential history of pairs that stay candidates.
 inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, double skin, ContactState &cs,
                                   const ContactState &prev) {
-  const int n = ps.n;
   const int cap = cs.capacity;
   const int prevCap = prev.capacity;
   const CellGrid g = cl.grid;
@@ -25,7 +27,7 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
   const ContactState p = prev;
   int maxCount = 0;
   Kokkos::parallel_reduce(
-      "icedem::contact_candidates", RangePolicy(0, n),
+      "icedem::contact_candidates", RangePolicy(0, ps.nOwned),
       KOKKOS_LAMBDA(const int i, int &localMax) {
         const double xi = x(i, 0), yi = x(i, 1), zi = x(i, 2), ri = radius(i);
         const int cx = g.coord(xi, g.ox, g.nx), cy = g.coord(yi, g.oy, g.ny), cz = g.coord(zi, g.oz, g.nz);
@@ -75,6 +77,24 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
           }
         }
         c.count(i) = count;
+        // Insertion sort of the row by partner id (a dozen entries).
+        const int stored = count < cap ? count : cap;
+        for (int a = 1; a < stored; ++a) {
+          const int pj = c.partner(i, a), pid = c.partnerId(i, a);
+          const double g0 = c.history(i, a, 0), g1 = c.history(i, a, 1), g2 = c.history(i, a, 2);
+          int b = a - 1;
+          for (; b >= 0 && c.partnerId(i, b) > pid; --b) {
+            c.partner(i, b + 1) = c.partner(i, b);
+            c.partnerId(i, b + 1) = c.partnerId(i, b);
+            for (int d = 0; d < 3; ++d)
+              c.history(i, b + 1, d) = c.history(i, b, d);
+          }
+          c.partner(i, b + 1) = pj;
+          c.partnerId(i, b + 1) = pid;
+          c.history(i, b + 1, 0) = g0;
+          c.history(i, b + 1, 1) = g1;
+          c.history(i, b + 1, 2) = g2;
+        }
         if (count > localMax)
           localMax = count;
       },
@@ -87,7 +107,7 @@ inline void setReferencePositions(const ParticleState &ps) {
   auto x = ps.x;
   auto xRef = ps.xRef;
   Kokkos::parallel_for(
-      "icedem::contact_reference", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+      "icedem::contact_reference", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         for (int d = 0; d < 3; ++d)
           xRef(i, d) = x(i, d);
       });

@@ -32,8 +32,9 @@ struct CellList {
   IntView cell, order, cellStart, cellEnd;
 };
 
-/// \brief Bins the particles: key = cell * n + id (unique, so the order is unique), BinSort by
-/// key with sorting inside bins, then the start and end of every cell.
+/// \brief Bins the particles: key = cell * n + index (unique, so the order is unique; ids may
+/// exceed n on an MPI rank), BinSort by key with sorting inside bins, then the start and end of
+/// every cell.
 inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellList &cl) {
   const int n = ps.n;
   cl.grid = grid;
@@ -47,14 +48,13 @@ inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellLis
     cl.cellEnd = IntView("icedem::cellEnd", ncell);
   }
   auto x = ps.x;
-  auto id = ps.id;
   auto keys = cl.keys;
   auto cell = cl.cell;
   Kokkos::parallel_for(
       "icedem::cell_keys", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         const int c = grid.cellOf(x(i, 0), x(i, 1), x(i, 2));
         cell(i) = c;
-        keys(i) = (long long)c * n + id(i);
+        keys(i) = (long long)c * n + i;
       });
   using Op = Kokkos::BinOp1D<KeyView>;
   const long long maxKey = ncell * (long long)n;

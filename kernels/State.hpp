@@ -18,14 +18,16 @@ using IntView = Kokkos::View<int *, MemSpace>;
 
 /// \brief Per-particle arrays. Index order changes on sort-by-cell; `id` does not.
 struct ParticleState {
-  int n = 0;
+  int n = 0;              ///< particles held: owned first, then ghosts (copies of other ranks' particles)
+  int nOwned = 0;         ///< particles this rank integrates and computes forces for (n without MPI)
   Vec3View x, v, w, f, t; ///< position, velocity, angular velocity, force, torque
   Vec3View xRef;          ///< position at the last contact-list build
   ScalarView radius, mass, inertia;
   IntView id, flags;
 
-  void allocate(int count) {
+  void allocate(int count, int owned = -1) {
     n = count;
+    nOwned = owned < 0 ? count : owned;
     x = Vec3View("icedem::x", n);
     v = Vec3View("icedem::v", n);
     w = Vec3View("icedem::w", n);

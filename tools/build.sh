@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # Configures and builds icedem: OpenMP into build/ (default) or, with --cuda, CUDA (sm_90) into
-# build-cuda/. Runs tools/setup.sh first (cached), so a fresh clone needs nothing else.
+# build-cuda/; --mpi adds the MPI domain decomposition (build-mpi/, or build-cuda-mpi/ with
+# --cuda). Runs tools/setup.sh first (cached), so a fresh clone needs nothing else.
 # A Kokkos named by the environment variable Kokkos_ROOT is used instead of the project's own.
-#   tools/build.sh [--cuda] [extra cmake -D options]
+#   tools/build.sh [--cuda] [--mpi] [extra cmake -D options]
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${ICEDEM_CACHE:-$repo/.cache}
 flavour=openmp
+mpi=0
 extra=()
 for arg in "$@"; do
   case $arg in
   --cuda) flavour=cuda ;;
+  --mpi) mpi=1 ;;
   -D*) extra+=("$arg") ;;
   *)
-    echo "build.sh: unknown option '$arg' (allowed: --cuda, -D<cmake option>)" >&2
+    echo "build.sh: unknown option '$arg' (allowed: --cuda, --mpi, -D<cmake option>)" >&2
     exit 2
     ;;
   esac
@@ -33,6 +36,12 @@ else
   builddir=$repo/build
   kokkos=${Kokkos_ROOT:-$cache/kokkos-openmp}
   compiler=()
+fi
+
+if [ $mpi -eq 1 ]; then
+  "$repo/tools/setup.sh" --mpi --no-project-build
+  builddir=$builddir-mpi
+  extra+=(-DICEDEM_ENABLE_MPI=ON)
 fi
 
 if [ ! -f "$builddir/CMakeCache.txt" ]; then

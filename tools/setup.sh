@@ -5,6 +5,7 @@
 #   tools/setup.sh            packages + Kokkos (OpenMP + Serial)
 #   tools/setup.sh --cuda     also Kokkos (CUDA + Serial, sm_90), then builds the project with
 #                             nvcc into build-cuda/ (tools/build.sh --cuda)
+#   tools/setup.sh --mpi      also Open MPI (the MPI domain decomposition: tools/build.sh --mpi)
 #
 # Idempotent: every stage leaves a stamp and is skipped when it is there. The cache folder is
 # $ICEDEM_CACHE (default: <repo>/.cache). A Kokkos already named by Kokkos_ROOT is used instead.
@@ -14,17 +15,19 @@ shopt -s nullglob
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${ICEDEM_CACHE:-$repo/.cache}
 want_cuda=0
+want_mpi=0
 project_build=1
 for arg in "$@"; do
   case $arg in
   --cuda) want_cuda=1 ;;
+  --mpi) want_mpi=1 ;;
   --no-project-build) project_build=0 ;;
   -h | --help)
-    sed -n 2,11p "${BASH_SOURCE[0]}"
+    sed -n 2,12p "${BASH_SOURCE[0]}"
     exit 0
     ;;
   *)
-    echo "setup.sh: unknown option '$arg' (allowed: --cuda, --no-project-build)" >&2
+    echo "setup.sh: unknown option '$arg' (allowed: --cuda, --mpi, --no-project-build)" >&2
     exit 2
     ;;
   esac
@@ -39,6 +42,7 @@ if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 packages=(cmake g++ make pkg-config dpkg-dev libeigen3-dev libhdf5-dev hdf5-tools libgtest-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev clang-format
   python3-numpy python3-matplotlib python3-h5py)
+if [ $want_mpi -eq 1 ]; then packages+=(libopenmpi-dev openmpi-bin); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

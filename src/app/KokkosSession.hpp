@@ -14,6 +14,7 @@ struct KokkosSession {
     args.push_back(argv0);
     if (threads > 0)
       args.push_back("--kokkos-threads=" + std::to_string(threads));
+    // Under mpirun, Kokkos gives each rank the GPU (local rank) mod (GPUs on the node).
     for (auto &a : args)
       argv.push_back(a.data());
     int argc = int(argv.size());

@@ -11,6 +11,7 @@
 #include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
 #include "../sim/StructureCoupling.hpp"
+#include "../parallel/Comm.hpp"
 #include "KokkosSession.hpp"
 #include "Commands.hpp"
 
@@ -266,11 +267,16 @@ int runMain(const RunOptions &options, const char *argv0) {
       std::cerr << "icedem: error: " << e.what() << "\n";
       return kExitBadInput;
     }
+    // Under mpirun every rank runs the same steps; rank 0 alone writes the files and the
+    // messages, from numbers every rank holds (loads are reduced over the ranks).
+    const Comm &comm = Comm::world();
+    const bool writer = comm.root();
     for (auto &cp : cases) {
       CaseRun &c = *cp;
       c.out = c.relDir == "." ? root : root / c.relDir;
       std::error_code ec;
-      fs::create_directories(c.out, ec);
+      if (writer)
+        fs::create_directories(c.out, ec);
       if (ec) {
         std::cerr << "icedem: error: cannot create output folder " << c.out << ": " << ec.message() << "\n";
         return kExitError;
@@ -296,7 +302,8 @@ int runMain(const RunOptions &options, const char *argv0) {
                                                              {"contact_zeta_wp", params.wallContact.zeta}};
       if (batch)
         derived.push_back({"batch_cases", double(cases.size())});
-      std::ofstream(c.out / "case.resolved.toml") << resolvedCaseToml(c.config, derived);
+      if (writer)
+        std::ofstream(c.out / "case.resolved.toml") << resolvedCaseToml(c.config, derived);
     }
     long long runSteps = 0;
     for (auto &c : cases)
@@ -366,12 +373,15 @@ int runMain(const RunOptions &options, const char *argv0) {
           return kExitBadInput;
         }
       }
-      c.loads.open(c.out / "loads.csv");
+      comm.barrier(); // every rank has read the records before rank 0 writes the files anew
+      if (writer) {
+        c.loads.open(c.out / "loads.csv");
+        c.loadsH5 = std::make_unique<LoadsFile>((c.out / "loads.h5").string(), c.columns);
+      }
       for (size_t k = 0; k < c.columns.size(); ++k)
         c.loads << (k ? "," : "") << c.columns[k].name;
       c.loads << "\n";
       c.loads.precision(10);
-      c.loadsH5 = std::make_unique<LoadsFile>((c.out / "loads.h5").string(), c.columns);
       c.bendingTest = std::make_unique<ThreePointBending>(c.config.bending.span, c.scene.beamExtents.y,
                                                           c.scene.beamExtents.z, c.config.bending.stopDrop);
       c.peakWallForce.assign(c.nWalls(), 0.0);
@@ -387,7 +397,8 @@ int runMain(const RunOptions &options, const char *argv0) {
         for (size_t q = 0; q < row.size(); ++q)
           c.loads << (q ? "," : "") << row[q];
         c.loads << "\n";
-        c.loadsH5->append(row);
+        if (c.loadsH5)
+          c.loadsH5->append(row);
         if (c.structureWall >= 0) {
           c.seriesT.push_back(row[0]);
           c.seriesFx.push_back(row[column("structure_Fx_N")]);
@@ -457,11 +468,13 @@ int runMain(const RunOptions &options, const char *argv0) {
         cp.doubles[key + "wall_force_sum"] = c.wallForceSum;
         cp.ints[key + "wall_force_steps"] = {c.wallForceSteps};
         cp.ints[key + "steps_done"] = {c.stepsDone};
-        c.loadsH5->flush();
+        if (c.loadsH5)
+          c.loadsH5->flush();
       }
       for (auto &c : cases)
         c->loads.flush();
-      writeCheckpoint((root / "checkpoint.h5").string(), cp);
+      if (writer)
+        writeCheckpoint((root / "checkpoint.h5").string(), cp);
     };
 
     // Wall forces are recorded as the mean over the steps since the previous record (a boxcar
@@ -518,7 +531,8 @@ int runMain(const RunOptions &options, const char *argv0) {
       for (size_t q = 0; q < row.size(); ++q)
         c.loads << (q ? "," : "") << row[q];
       c.loads << "\n";
-      c.loadsH5->append(row);
+      if (c.loadsH5)
+        c.loadsH5->append(row);
     };
     // Snapshots for ParaView: positions, velocities, radii, intact bonds, fragments (the case's
     // own particles, in its own coordinates and ids).
@@ -526,6 +540,8 @@ int runMain(const RunOptions &options, const char *argv0) {
       if (due.empty())
         return;
       const HostParticles h = sim.hostParticles(true);
+      if (!writer)
+        return;
       for (CaseRun *c : due) {
         if (!c->snapshots)
           c->snapshots =
@@ -545,7 +561,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     };
     if (restart) { // continue the snapshot files, dropping any written after the checkpoint
       for (auto &c : cases)
-        if (fs::exists(c->out / "snapshots.h5"))
+        if (writer && fs::exists(c->out / "snapshots.h5"))
           c->snapshots = std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(),
                                                          (c->out / "snapshots.xdmf").string(), sim.time() + 1e-12);
     } else {
@@ -556,7 +572,7 @@ int runMain(const RunOptions &options, const char *argv0) {
       snapshot(due);
     }
 
-    Progress progress(cases[0]->config.run.progressInterval, options.quiet);
+    Progress progress(cases[0]->config.run.progressInterval, options.quiet || !writer);
     const auto start = std::chrono::steady_clock::now();
     auto wallSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
     if (!restart)
@@ -570,11 +586,17 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (auto &c : cases)
       allDoneAtStart = allDoneAtStart && c->done;
     while (sim.steps() < runSteps && !stop && !allDoneAtStart) {
-      if (gStopRequested || (options.wallLimit > 0 && wallSeconds() >= options.wallLimit)) {
+      // Stop, checkpoint and progress line: decided on every rank alike (one reduction of three
+      // numbers per step on several ranks, none on one).
+      double control[3] = {gStopRequested || (options.wallLimit > 0 && wallSeconds() >= options.wallLimit) ? 1.0 : 0.0,
+                           checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0,
+                           progress.due(wallSeconds()) ? 1.0 : 0.0};
+      comm.sumAndMax(control, 0, 3);
+      if (control[0] > 0.0) {
         interrupted = stop = true;
         break;
       }
-      if (checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery) {
+      if (control[1] > 0.0) {
         writeRunCheckpoint(wallSeconds());
         lastCheckpoint = wallSeconds();
       }
@@ -619,11 +641,14 @@ int runMain(const RunOptions &options, const char *argv0) {
       snapshot(snapshotsDue);
       if (allDone)
         break;
-      const double wall = wallSeconds();
-      if (progress.due(wall))
-        progress.print(wall, sim.time(), double(runSteps) * params.dt, sim.steps(), runSteps,
-                       double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-9),
-                       sim.intactBonds(), sim.bondCountInitial());
+      if (control[2] > 0.0) {
+        const double wall = wallSeconds();
+        const long long bonds = sim.intactBonds();
+        if (writer)
+          progress.print(wall, sim.time(), double(runSteps) * params.dt, sim.steps(), runSteps,
+                         double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-9), bonds,
+                         sim.bondCountInitial());
+      }
     }
     Kokkos::fence();
     const double wall = wallSeconds();
@@ -641,7 +666,8 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (auto &cp : cases) {
       CaseRun &c = *cp;
       c.loads.close();
-      c.loadsH5->flush();
+      if (c.loadsH5)
+        c.loadsH5->flush();
       JsonObject walls;
       for (int k = 0; k < c.nWalls(); ++k)
         walls.add(c.scene.wallNames[k] + "_peak_force_N", c.peakWallForce[k]);
@@ -667,6 +693,7 @@ int runMain(const RunOptions &options, const char *argv0) {
           .add("title", c.config.title)
           .add("backend", backendName())
           .add("threads", backendThreads())
+          .add("ranks", comm.size())
           .add("particles", c.nParticles)
           .add("bonds_initial", (long long)c.scene.bonds.size())
           .add("bonds_intact", sim.intactBonds(c.firstParticle, c.idEnd()))
@@ -709,19 +736,26 @@ int runMain(const RunOptions &options, const char *argv0) {
               .add("temperature_C", c.config.bond.temperature)
               .add("brine_volume", brineVolumeFraction(c.config.bond.salinity, c.config.bond.temperature));
       }
-      std::ofstream(c.out / "summary.json") << summary.str() << "\n";
+      if (writer)
+        std::ofstream(c.out / "summary.json") << summary.str() << "\n";
       if (!c.failure.empty()) {
-        std::cerr << "icedem: run stopped: " << c.failure << "\n"
-                  << "icedem: what was written so far is in " << c.out << "\n";
+        if (writer)
+          std::cerr << "icedem: run stopped: " << c.failure << "\n"
+                    << "icedem: what was written so far is in " << c.out << "\n";
         status = kExitUnstable;
       }
     }
-    if (status == kExitOk && interrupted) {
+    if (status == kExitOk && interrupted && writer) {
       std::cerr << "icedem: interrupted at step " << sim.steps() << " (t = " << sim.time()
                 << " s); checkpoint written; continue with: icedem run --restart " << root.string() << "\n";
       status = kExitInterrupted;
     }
-    if (status == kExitOk && !options.quiet)
+    if (status == kExitOk && interrupted)
+      status = kExitInterrupted;
+    if (writer && (sim.haloChecks().first > 0 || sim.haloChecks().second > 0))
+      std::fprintf(stderr, "icedem: halo check: %lld rebuilds and %lld ghost updates verified on %d ranks\n",
+                   sim.haloChecks().first, sim.haloChecks().second, comm.size());
+    if (status == kExitOk && !options.quiet && writer)
       std::fprintf(stderr, "icedem: %lld steps of %d particles in %.2f s (%.3g particle-steps/s, %s, %d threads); %s\n",
                    sim.steps() - firstStep, sim.particleCount(), wall, runRate, backendName().c_str(), backendThreads(),
                    batch ? "a summary.json in each case folder" : (cases[0]->out / "summary.json").c_str());

@@ -1,12 +1,14 @@
 // icedem command-line front end. Host-only (no Kokkos header): parses the command line with
 // CLI11 and hands plain options to the sub-commands.
 #include "Commands.hpp"
+#include "../parallel/Comm.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
 int main(int argc, char **argv) {
+  icedem::MpiSession mpi(argc, argv); // built with MPI: one slab of the sheet per rank
   CLI::App app{"icedem: bonded-particle DEM for dynamic sea-ice loads on offshore structures"};
   app.require_subcommand(1);
   icedem::RunOptions run;

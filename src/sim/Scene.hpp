@@ -40,6 +40,7 @@ struct SimParams {
   double skin = 0.0;      ///< Verlet skin [m]
   int sortInterval = 100; ///< steps between sort-by-cell; 0 = never
   int contactCapacity = 12; ///< first size of the candidate rows (grows on overflow)
+  int decompositionAxis = 1; ///< MPI runs: the axis cut into one slab per rank (0 x, 1 y)
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

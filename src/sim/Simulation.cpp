@@ -53,36 +53,9 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   const int n = int(scene.particles.size());
   if (n == 0)
     throw std::invalid_argument("Simulation: the scene has no particles");
-  particles_.allocate(n);
-  auto x = Kokkos::create_mirror_view(particles_.x);
-  auto v = Kokkos::create_mirror_view(particles_.v);
-  auto w = Kokkos::create_mirror_view(particles_.w);
-  auto radius = Kokkos::create_mirror_view(particles_.radius);
-  auto mass = Kokkos::create_mirror_view(particles_.mass);
-  auto inertia = Kokkos::create_mirror_view(particles_.inertia);
-  auto id = Kokkos::create_mirror_view(particles_.id);
-  auto flags = Kokkos::create_mirror_view(particles_.flags);
-  for (int i = 0; i < n; ++i) {
-    const auto &p = scene.particles[i];
-    store3(x, i, p.x);
-    store3(v, i, p.v);
-    store3(w, i, p.w);
-    radius(i) = p.radius;
-    mass(i) = p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
-    inertia(i) = 0.4 * mass(i) * p.radius * p.radius;
-    id(i) = i;
-    flags(i) = p.flag;
+  nGlobal_ = n;
+  for (const auto &p : scene.particles)
     rMax_ = std::max(rMax_, p.radius);
-  }
-  Kokkos::deep_copy(particles_.x, x);
-  Kokkos::deep_copy(particles_.v, v);
-  Kokkos::deep_copy(particles_.w, w);
-  Kokkos::deep_copy(particles_.radius, radius);
-  Kokkos::deep_copy(particles_.mass, mass);
-  Kokkos::deep_copy(particles_.inertia, inertia);
-  Kokkos::deep_copy(particles_.id, id);
-  Kokkos::deep_copy(particles_.flags, flags);
-
   // Bond rows: each bond in both particles' rows.
   std::vector<int> rowCount(n, 0);
   for (const auto &b : scene.bonds) {
@@ -91,27 +64,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
     ++rowCount[b.i];
     ++rowCount[b.j];
   }
-  const int cap = std::max(1, *std::max_element(rowCount.begin(), rowCount.end()));
-  bonds_.allocate(n, cap);
-  auto partner = Kokkos::create_mirror_view(bonds_.partner);
-  auto intact = Kokkos::create_mirror_view(bonds_.intact);
-  auto rest = Kokkos::create_mirror_view(bonds_.restLength);
-  Kokkos::deep_copy(partner, -1);
-  std::fill(rowCount.begin(), rowCount.end(), 0);
-  for (const auto &b : scene.bonds) {
-    const double L = norm(scene.particles[b.j].x - scene.particles[b.i].x);
-    for (auto [a, c] : {std::pair<int, int>{b.i, b.j}, {b.j, b.i}}) {
-      const int s = rowCount[a]++;
-      partner(a, s) = c;
-      intact(a, s) = 1;
-      rest(a, s) = L;
-    }
-  }
-  Kokkos::deep_copy(bonds_.partner, partner);
-  Kokkos::deep_copy(bonds_.intact, intact);
-  Kokkos::deep_copy(bonds_.restLength, rest);
   bondsInitial_ = (long long)scene.bonds.size();
-
   nWalls_ = int(scene.walls.size());
   if (nWalls_ > kMaxWalls)
     throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxWalls) + " walls");
@@ -128,7 +81,59 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
 
-  contacts_.allocate(n, params_.contactCapacity, nWalls_);
+  if (distributed()) {
+    distributeScene(scene, rowCount);
+  } else {
+    particles_.allocate(n);
+    auto x = Kokkos::create_mirror_view(particles_.x);
+    auto v = Kokkos::create_mirror_view(particles_.v);
+    auto w = Kokkos::create_mirror_view(particles_.w);
+    auto radius = Kokkos::create_mirror_view(particles_.radius);
+    auto mass = Kokkos::create_mirror_view(particles_.mass);
+    auto inertia = Kokkos::create_mirror_view(particles_.inertia);
+    auto id = Kokkos::create_mirror_view(particles_.id);
+    auto flags = Kokkos::create_mirror_view(particles_.flags);
+    for (int i = 0; i < n; ++i) {
+      const auto &p = scene.particles[i];
+      store3(x, i, p.x);
+      store3(v, i, p.v);
+      store3(w, i, p.w);
+      radius(i) = p.radius;
+      mass(i) = p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
+      inertia(i) = 0.4 * mass(i) * p.radius * p.radius;
+      id(i) = i;
+      flags(i) = p.flag;
+    }
+    Kokkos::deep_copy(particles_.x, x);
+    Kokkos::deep_copy(particles_.v, v);
+    Kokkos::deep_copy(particles_.w, w);
+    Kokkos::deep_copy(particles_.radius, radius);
+    Kokkos::deep_copy(particles_.mass, mass);
+    Kokkos::deep_copy(particles_.inertia, inertia);
+    Kokkos::deep_copy(particles_.id, id);
+    Kokkos::deep_copy(particles_.flags, flags);
+
+    const int cap = std::max(1, *std::max_element(rowCount.begin(), rowCount.end()));
+    bonds_.allocate(n, cap);
+    auto partner = Kokkos::create_mirror_view(bonds_.partner);
+    auto intact = Kokkos::create_mirror_view(bonds_.intact);
+    auto rest = Kokkos::create_mirror_view(bonds_.restLength);
+    Kokkos::deep_copy(partner, -1);
+    std::fill(rowCount.begin(), rowCount.end(), 0);
+    for (const auto &b : scene.bonds) {
+      const double L = norm(scene.particles[b.j].x - scene.particles[b.i].x);
+      for (auto [a, c] : {std::pair<int, int>{b.i, b.j}, {b.j, b.i}}) {
+        const int s = rowCount[a]++;
+        partner(a, s) = c;
+        intact(a, s) = 1;
+        rest(a, s) = L;
+      }
+    }
+    Kokkos::deep_copy(bonds_.partner, partner);
+    Kokkos::deep_copy(bonds_.intact, intact);
+    Kokkos::deep_copy(bonds_.restLength, rest);
+    contacts_.allocate(n, params_.contactCapacity, nWalls_);
+  }
   rebuildContacts(params_.sortInterval > 0);
   computeForces(0.0, false);
 }
@@ -170,7 +175,9 @@ void Simulation::rebuildContacts(bool sort) {
 
   timers_.time("icedem::sort_by_cell", [&] {
     buildCellList(particles_, grid, cells_);
-    if (sort) {
+    // On several ranks the owned particles must stay ahead of the ghosts: no sort (the order of
+    // the particles changes no result, only the memory locality).
+    if (sort && !distributed()) {
       permuteParticles(particles_, bonds_, contacts_, cells_.order);
       buildCellList(particles_, grid, cells_);
       ++sorts_;
@@ -184,7 +191,10 @@ void Simulation::rebuildContacts(bool sort) {
     ContactState fresh;
     fresh.allocate(n, previous.capacity, -1);
     fresh.wallHistory = previous.wallHistory;
-    const int maxCount = buildContactCandidates(particles_, cells_, params_.skin, fresh, previous);
+    // The largest row of all ranks: every rank keeps the same capacity (the records that
+    // migrate hold that many contact slots).
+    const int maxCount =
+        int(comm_->max((long long)buildContactCandidates(particles_, cells_, params_.skin, fresh, previous)));
     if (maxCount > fresh.capacity) {
       fresh = ContactState{};
       fresh.allocate(n, maxCount + maxCount / 4 + 1, -1);
@@ -217,8 +227,13 @@ void Simulation::computeForces(double atTime, bool kick) {
   s.dt = dt;
   s.nWalls = nWalls_;
   s.kick = kick;
-  timers_.time("icedem::walls_water_kick",
-               [&] { nextDisplacement2_ = closeStep(particles_, contacts_, walls_, s, wallForce_.data()); });
+  long long packed[3 * kMaxWalls + 1];
+  timers_.time("icedem::walls_water_kick", [&] { closeStep(particles_, contacts_, walls_, s, packed); });
+  // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
+  comm_->sumAndMax(packed, 3 * nWalls_, 1);
+  for (int c = 0; c < 3 * nWalls_; ++c)
+    wallForce_[c] = double(packed[c]) * kForceQuantum;
+  nextDisplacement2_ = bitsDouble(packed[3 * nWalls_]);
 }
 
 void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) {
@@ -234,8 +249,13 @@ void Simulation::step() {
   // The closing kernel of the previous step has predicted this drift's largest displacement.
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
-  if (nextDisplacement2_ > half * half)
+  if (nextDisplacement2_ > half * half) {
+    if (distributed())
+      timers_.time("icedem::halo_migrate", [&] { migrate(); });
     rebuildContacts(sortDue);
+  } else if (distributed()) {
+    timers_.time("icedem::halo_ghosts", [&] { updateGhosts(); });
+  }
   computeForces(time_ + dt, true);
   time_ += dt;
   ++steps_;
@@ -329,12 +349,15 @@ template <class F> void Simulation::visitStateArrays(F &&f) const {
 
 void Simulation::saveState(CheckpointData &out, const std::string &prefix) const {
   const std::string p = prefix + "/";
-  out.ints[p + "sizes"] = {particles_.n, bonds_.capacity, contacts_.capacity, nWalls_};
-  visitStateArrays([&](const char *name, const auto &view) {
-    using E = typename std::decay_t<decltype(view)>::non_const_value_type;
-    auto &entries = checkpointEntries<E>(out);
-    entries[p + name] = flatten<typename std::decay_t<decltype(entries)>::mapped_type::value_type>(view);
-  });
+  out.ints[p + "sizes"] = {nGlobal_, bonds_.capacity, contacts_.capacity, nWalls_};
+  if (distributed()) // gathered at rank 0 into the one-rank layout, with each particle's owner
+    saveDistributed(out, p);
+  else
+    visitStateArrays([&](const char *name, const auto &view) {
+      using E = typename std::decay_t<decltype(view)>::non_const_value_type;
+      auto &entries = checkpointEntries<E>(out);
+      entries[p + name] = flatten<typename std::decay_t<decltype(entries)>::mapped_type::value_type>(view);
+    });
   out.doubles[p + "scalars"] = {time_, nextDisplacement2_};
   out.ints[p + "counters"] = {steps_, bondsInitial_, rebuilds_, sorts_, lastSortStep_};
   out.doubles[p + "wall_force"] = wallForce_;
@@ -352,19 +375,23 @@ void Simulation::saveState(CheckpointData &out, const std::string &prefix) const
 void Simulation::loadState(const CheckpointData &in, const std::string &prefix) {
   const std::string p = prefix + "/";
   const auto &sizes = in.i(p + "sizes");
-  if (sizes.size() != 4 || sizes[0] != particles_.n || sizes[3] != nWalls_)
+  if (sizes.size() != 4 || sizes[0] != nGlobal_ || sizes[3] != nWalls_)
     throw std::runtime_error("checkpoint: it holds " + std::to_string(sizes.at(0)) + " particles and " +
-                             std::to_string(sizes.at(3)) + " walls; this case has " + std::to_string(particles_.n) +
+                             std::to_string(sizes.at(3)) + " walls; this case has " + std::to_string(nGlobal_) +
                              " and " + std::to_string(nWalls_));
-  const int n = particles_.n;
-  if (int(sizes[1]) != bonds_.capacity)
-    bonds_.allocate(n, int(sizes[1]));
-  if (int(sizes[2]) != contacts_.capacity)
-    contacts_.allocate(n, int(sizes[2]), nWalls_);
-  visitStateArrays([&](const char *name, const auto &view) {
-    using E = typename std::decay_t<decltype(view)>::non_const_value_type;
-    unflatten(checkpointEntry<E>(in, p + name), view, name);
-  });
+  if (distributed()) {
+    loadDistributed(in, p, int(sizes[1]), int(sizes[2]));
+  } else {
+    const int n = particles_.n;
+    if (int(sizes[1]) != bonds_.capacity)
+      bonds_.allocate(n, int(sizes[1]));
+    if (int(sizes[2]) != contacts_.capacity)
+      contacts_.allocate(n, int(sizes[2]), nWalls_);
+    visitStateArrays([&](const char *name, const auto &view) {
+      using E = typename std::decay_t<decltype(view)>::non_const_value_type;
+      unflatten(checkpointEntry<E>(in, p + name), view, name);
+    });
+  }
   const auto &scalars = in.d(p + "scalars");
   time_ = scalars.at(0);
   nextDisplacement2_ = scalars.at(1);
@@ -435,6 +462,8 @@ long long Simulation::deviceBytesInUse() {
 }
 
 HostParticles Simulation::hostParticles(bool fragments) const {
+  if (distributed())
+    return hostParticlesDistributed(fragments);
   const int n = particles_.n;
   auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.x);
   auto v = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), particles_.v);
@@ -486,7 +515,7 @@ Simulation::ProbeState Simulation::probe(int wanted) const {
   Kokkos::View<double[9], MemSpace> packed("icedem::probe");
   const ParticleState ps = particles_;
   Kokkos::parallel_for(
-      "icedem::probe", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+      "icedem::probe", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         if (ps.id(i) != wanted)
           return;
         for (int d = 0; d < 3; ++d) {
@@ -496,6 +525,7 @@ Simulation::ProbeState Simulation::probe(int wanted) const {
         }
       });
   auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), packed);
+  comm_->sumAndMax(host.data(), 9, 0); // the owner's numbers (the other ranks add zeros)
   ProbeState out;
   out.x = {host(0), host(1), host(2)};
   out.v = {host(3), host(4), host(5)};

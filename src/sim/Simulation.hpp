@@ -4,6 +4,7 @@
 #include "../../kernels/SortByCell.hpp"
 #include "../../kernels/ClosingKernel.hpp"
 #include "../io/Checkpoint.hpp"
+#include "../parallel/Comm.hpp"
 #include "Scene.hpp"
 
 #include <map>
@@ -54,12 +55,20 @@ public:
 
   double time() const { return time_; }
   long long steps() const { return steps_; }
-  int particleCount() const { return particles_.n; }
+  /// Particles of the whole run (all ranks).
+  int particleCount() const { return nGlobal_; }
+  /// Particles this rank owns (all of them on one rank).
+  int ownedCount() const { return particles_.nOwned; }
+  /// Ghost copies this rank holds of other ranks' particles.
+  int ghostCount() const { return particles_.n - particles_.nOwned; }
+  const Comm &comm() const { return *comm_; }
+  /// Decomposition checks done (ICEDEM_CHECK_HALO=1): after rebuilds, after ghost updates.
+  std::pair<long long, long long> haloChecks() const { return {haloRebuildChecks_, haloUpdateChecks_}; }
   long long bondCountInitial() const { return bondsInitial_; }
-  long long intactBonds() const { return countIntactBondRows(particles_, bonds_) / 2; }
+  long long intactBonds() const { return comm_->sum(countIntactBondRows(particles_, bonds_)) / 2; }
   /// Intact bonds of the particles with id in [idBegin, idEnd) (bonds that leave the range count half).
   long long intactBonds(int idBegin, int idEnd) const {
-    return countIntactBondRows(particles_, bonds_, idBegin, idEnd) / 2;
+    return comm_->sum(countIntactBondRows(particles_, bonds_, idBegin, idEnd)) / 2;
   }
   const SimParams &params() const { return params_; }
 
@@ -68,20 +77,22 @@ public:
   void setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity);
   /// Force on each wall from the particles at the last step (3 per wall).
   const std::vector<double> &wallForces() const { return wallForce_; }
-  Diagnostics diagnostics() const { return computeDiagnostics(particles_); }
-  Diagnostics diagnostics(int idBegin, int idEnd) const { return computeDiagnostics(particles_, idBegin, idEnd); }
+  /// Energies, momenta and the fastest particle of the whole run (reduced over the ranks).
+  Diagnostics diagnostics() const { return diagnostics(0, 2147483647); }
+  Diagnostics diagnostics(int idBegin, int idEnd) const;
   double potentialEnergy() const {
-    return computePotentialEnergy(particles_, bonds_, contacts_, params_.bond, params_.particleContact);
+    return comm_->sum(computePotentialEnergy(particles_, bonds_, contacts_, params_.bond, params_.particleContact));
   }
   /// Rebuilds the contact candidates now, sorting the particles into cell order first if asked.
   void rebuildContacts(bool sort);
   long long contactRebuilds() const { return rebuilds_; }
   long long sorts() const { return sorts_; }
 
-  /// Host copy ordered by id; with `fragments`, also each particle's fragment label.
+  /// Host copy ordered by id; with `fragments`, also each particle's fragment label. On several
+  /// ranks a collective call: rank 0 gets every particle, the others an empty copy.
   HostParticles hostParticles(bool fragments = false) const;
   /// Position, velocity and force (bonds and contacts, without gravity) of the particle with
-  /// global id `id`, copied from the device.
+  /// global id `id`, copied from the device (from its owner, on every rank).
   struct ProbeState {
     Vec3 x, v, f;
   };
@@ -95,6 +106,8 @@ public:
   /// order, counters, wall motion, the predicted displacement), under `prefix` in `out`.
   void saveState(CheckpointData &out, const std::string &prefix) const;
   /// Replaces the state by a saved one of the same scene; the run then continues bit for bit.
+  /// A checkpoint written on any number of ranks loads on any number: with the same number the
+  /// particles keep their owners, otherwise each goes to the rank whose slab holds it.
   void loadState(const CheckpointData &in, const std::string &prefix);
 
   /// Bytes of device memory held by the engine's arrays (particles, bonds, contact lists with
@@ -115,6 +128,40 @@ private:
   void computeForces(double atTime, bool kick);
   /// Calls f(name, view) for every state array a checkpoint holds (one list for save and load).
   template <class F> void visitStateArrays(F &&f) const;
+
+  // MPI domain decomposition (src/sim/Distributed.cpp): slabs along one axis, a ghost layer
+  // one contact range plus skin deep, migration at every contact-list rebuild.
+  bool distributed() const { return comm_->distributed(); }
+  /// The slabs from the scene's particles (equal counts per rank), and this rank's share of them.
+  void distributeScene(const Scene &scene, const std::vector<int> &rowCount);
+  /// Records of the owned particles (host, flat, RecordLayout order).
+  std::vector<double> ownedRecords() const;
+  /// Takes `records` (count of them) as this rank's owned particles: fetches the ghosts from
+  /// the neighbouring ranks and rebuilds every device array. `contactsMustBeHeld`: the contact
+  /// rows are the live list (a restart), not one about to be rebuilt.
+  void assemble(std::vector<double> records, int count, bool contactsMustBeHeld = true);
+  /// Sends the particles that have left this rank's slab to the neighbour, then assembles.
+  void migrate();
+  /// Position, velocity and spin of every ghost from its owner (each step without a rebuild).
+  void updateGhosts();
+  int ownerOf(double coordinate) const;
+  /// ICEDEM_CHECK_HALO=1: checks the decomposition against a brute-force gather of every particle
+  /// (each owned once; ghosts exact copies of their owners; after a rebuild, every particle in
+  /// reach of an owned one held). Throws std::logic_error on a mismatch.
+  void checkHalo(bool afterRebuild);
+  void saveDistributed(CheckpointData &out, const std::string &prefix) const;
+  void loadDistributed(const CheckpointData &in, const std::string &prefix, int bondCap, int contactCap);
+  HostParticles hostParticlesDistributed(bool fragments) const;
+  int recordLength() const;
+
+  const Comm *comm_ = &Comm::world();
+  int nGlobal_ = 0;
+  double slabLo_ = -1e300, slabHi_ = 1e300, ghostWidth_ = 0.0;
+  std::vector<double> slabBounds_; ///< size() + 1 bounds of the ranks' slabs
+  IntView sendLeft_, sendRight_, indexOfId_;
+  int fromLeft_ = 0, fromRight_ = 0;
+  bool checkHalo_ = false;
+  long long haloRebuildChecks_ = 0, haloUpdateChecks_ = 0;
 
   SimParams params_;
   ParticleState particles_;
