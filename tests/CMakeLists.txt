@@ -16,6 +16,11 @@ add_executable(icedem_tests
   HsvaTest.cpp
   LoadAnalysisTest.cpp
   RestartTest.cpp)
+if(ICEDEM_ENABLE_MPI)
+  # The decomposition tests start `mpirun -np 2` and `-np 3` of the icedem binary.
+  target_sources(icedem_tests PRIVATE MpiTest.cpp)
+  target_compile_definitions(icedem_tests PRIVATE ICEDEM_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 target_link_libraries(icedem_tests PRIVATE icedem_core GTest::gtest)
 target_compile_definitions(icedem_tests PRIVATE
   ICEDEM_BINARY="$<TARGET_FILE:icedem>"
