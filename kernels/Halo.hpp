@@ -25,6 +25,14 @@ struct RecordLayout {
 
 using RecordView = Kokkos::View<double **, Kokkos::LayoutRight, MemSpace>;
 
+/// \brief The indices 0 .. n-1 (kernel "icedem::halo_iota").
+inline IntView firstIndices(int n) {
+  IntView all("icedem::haloIndices", n);
+  Kokkos::parallel_for(
+      "icedem::halo_iota", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { all(k) = k; });
+  return all;
+}
+
 /// \brief Records of particles `from(k)` (kernel "icedem::halo_pack_records"); bond partners as ids.
 inline void packRecords(const ParticleState &ps, const BondState &bs, const ContactState &cs, const RecordLayout &L,
                         const IntView &from, const RecordView &out) {

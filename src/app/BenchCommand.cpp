@@ -8,6 +8,7 @@
 #include "../structure/StructureModel.hpp"
 #include "Commands.hpp"
 #include "KokkosSession.hpp"
+#include "../parallel/Comm.hpp"
 
 #include <Kokkos_Core.hpp>
 
@@ -70,18 +71,25 @@ int benchMain(const BenchOptions &o, const char *argv0) {
   KokkosSession kokkos(o.threads, argv0);
   int status = kExitOk;
   {
-    fs::create_directories(o.outDir);
+    // Under mpirun the sheet is split over the ranks (one slab each); rank 0 writes.
+    const Comm &comm = Comm::world();
+    const bool writer = comm.root();
     const fs::path csv = fs::path(o.outDir) / "bench.csv";
-    const bool fresh = !fs::exists(csv);
-    std::ofstream out(csv, std::ios::app);
-    if (fresh)
-      out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
-             "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
-             "us_per_step,kernel_us_per_step\n";
+    std::ofstream out;
+    if (writer) {
+      fs::create_directories(o.outDir);
+      const bool fresh = !fs::exists(csv);
+      out.open(csv, std::ios::app);
+      if (fresh)
+        out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
+               "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
+               "us_per_step,kernel_us_per_step,ranks\n";
+    }
     const std::string backend = Kokkos::DefaultExecutionSpace::name();
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
-    std::printf("%-8s %4s %10s %10s %8s %11s %11s %9s %9s %8s\n", "backend", "K", "particles", "bonds", "steps",
-                "p-steps/s", "b-steps/s", "B/part", "GB/s", "us/step");
+    if (writer)
+      std::printf("%-8s %5s %4s %10s %10s %8s %11s %11s %9s %9s %8s\n", "backend", "ranks", "K", "particles", "bonds",
+                  "steps", "p-steps/s", "b-steps/s", "B/part", "GB/s", "us/step");
     for (long long target : sizes) {
       // The HSVA sheet (D = 32 mm, hexagonal) of about target / batch particles, 3.5 : 2.8 like
       // the tank's, the cone 0.5 mm clear of its x+ edge and towed into it at 0.38 m/s.
@@ -135,7 +143,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       for (int s = 0; s < o.steps; ++s)
         step();
       Kokkos::fence();
-      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double seconds = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       const long long used = Simulation::deviceBytesInUse();
       // Kernel times: a shorter pass with a fence after each kernel (slower on a GPU; kept apart).
       const int timed = std::max(10, o.steps / 5);
@@ -155,15 +163,17 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
       const double traffic =
           trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch);
-      const double stateB = double(sim.stateBytes()) / n;
-      const double deviceB = before >= 0 && used >= 0 ? double(used - before) / n : stateB;
+      const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
+      const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;
-      std::printf("%-8s %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.1f %8.1f\n", backend.c_str(), o.batch, n, bonds,
-                  o.steps, pps, bps, deviceB, gbps, 1e6 * seconds / o.steps);
+      if (!writer)
+        continue;
+      std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.1f %8.1f\n", backend.c_str(), comm.size(),
+                  o.batch, n, bonds, o.steps, pps, bps, deviceB, gbps, 1e6 * seconds / o.steps);
       std::fflush(stdout);
       out << o.label << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << "," << o.steps
           << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic << ","
-          << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "\n";
+          << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "\n";
       out.flush();
     }
   }

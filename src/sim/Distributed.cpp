@@ -134,9 +134,7 @@ void Simulation::distributeScene(const Scene &scene, const std::vector<int> &row
 std::vector<double> Simulation::ownedRecords() const {
   RecordLayout L{bonds_.capacity, contacts_.capacity, std::max(1, nWalls_)};
   const int nOwned = particles_.nOwned;
-  IntView all("icedem::haloOwned", nOwned);
-  Kokkos::parallel_for(
-      "icedem::halo_iota", RangePolicy(0, nOwned), KOKKOS_LAMBDA(const int k) { all(k) = k; });
+  const IntView all = firstIndices(nOwned);
   RecordView rec("icedem::haloRecords", nOwned, L.length());
   packRecords(particles_, bonds_, contacts_, L, all, rec);
   auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rec);
