@@ -1,13 +1,17 @@
-// The same case twice gives a bit-identical state; with and without re-sorting, the same physics.
+// The same case twice gives a bit-identical state; so do re-sorting and another thread count:
+// every force of a particle is summed in an order fixed by the particle, wall forces in fixed point.
 #include "CliRun.hpp"
 #include "TestScenes.hpp"
 #include "src/config/CaseConfig.hpp"
 #include "src/geometry/Builders.hpp"
+#include "src/io/Checkpoint.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <unistd.h>
 
 using namespace icedem;
 
@@ -43,19 +47,49 @@ TEST(Determinism, SameCaseTwiceIsBitIdentical) {
 // Sorting changes only the order in which each particle sums its forces, so the two runs differ
 // by round-off, which the impact amplifies only slowly over 3000 steps (~13 ms): positions agree
 // to 1e-9 m (the particles are 32 mm) and the same bonds are intact.
-TEST(Determinism, ResortingGivesSamePhysics) {
+TEST(Determinism, ResortingChangesNothing) {
   Simulation sorted = defaultCase(20), unsorted = defaultCase(0);
   sorted.advance(3000);
   unsorted.advance(3000);
   EXPECT_GT(sorted.sorts(), 1);
   EXPECT_EQ(unsorted.sorts(), 0);
   const HostParticles hs = sorted.hostParticles(), hu = unsorted.hostParticles();
-  double worst = 0.0;
-  for (size_t i = 0; i < hs.x.size(); ++i)
-    worst = std::max(worst, norm(hs.x[i] - hu.x[i]));
-  EXPECT_LT(worst, 1e-9);
+  // Bit for bit: the particle order changes no sum.
+  EXPECT_TRUE(bitEqual(hs.x, hu.x));
+  EXPECT_TRUE(bitEqual(hs.v, hu.v));
+  EXPECT_TRUE(bitEqual(hs.w, hu.w));
   EXPECT_EQ(hs.intactBonds, hu.intactBonds);
   // The striker has hit the plate by then: the comparison covers contact physics too.
   const Vec3 strikerV = hs.v.back();
   EXPECT_GT(strikerV.z, -6.0 + 0.01);
+}
+
+TEST(Determinism, ThreadCountChangesNothing) {
+  // 0.06 s of the HSVA cone breaking a small sheet on 1 and on 2 host threads (and another sort
+  // interval): the final checkpoints hold the same particle state bit for bit.
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_threads_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set "
+                                               "plate.width=0.8 --set structure.position=[0.922,0.4,0.0] --set "
+                                               "run.end_time=0.06 --set run.snapshot_interval=0";
+  ASSERT_TRUE(test::runQuiet(hsva + " --threads 1", out / "one"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --threads 2 --set run.sort_interval=37", out / "two"));
+  const auto a = readCheckpoint((out / "one" / "checkpoint.h5").string());
+  const auto b = readCheckpoint((out / "two" / "checkpoint.h5").string());
+  // Index order differs (other sorts): compare by particle id.
+  const auto &ida = a.i("engine/id"), &idb = b.i("engine/id");
+  std::vector<size_t> atB(idb.size());
+  for (size_t k = 0; k < idb.size(); ++k)
+    atB[size_t(idb[k])] = k;
+  int differing = 0;
+  for (const char *name : {"engine/x", "engine/v", "engine/w"})
+    for (size_t k = 0; k < ida.size(); ++k)
+      for (int d = 0; d < 3; ++d)
+        differing += a.d(name)[3 * k + d] != b.d(name)[3 * atB[size_t(ida[k])] + d];
+  EXPECT_EQ(differing, 0);
+  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  EXPECT_LT(test::jsonNumber(test::readFile(out / "one" / "summary.json"), "bonds_intact"),
+            test::jsonNumber(test::readFile(out / "one" / "summary.json"), "bonds_initial"));
+  fs::remove_all(out);
 }
