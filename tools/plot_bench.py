@@ -29,12 +29,14 @@ def main(argv):
     lines = defaultdict(list)
     for f in files:
         for r in csv.DictReader(open(f)):
-            key = (r["label"], r["backend"], int(r["threads"]) if r["backend"] != "Cuda" else 0, int(r["batch"]))
+            ranks = int(r.get("ranks") or 1)
+            key = (r["label"], r["backend"], int(r["threads"]) if r["backend"] != "Cuda" else 0, int(r["batch"]), ranks)
             lines[key].append((float(r["particles"]), float(r["particle_steps_per_s"])))
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for (label, backend, threads, batch), pts in sorted(lines.items()):
+    for (label, backend, threads, batch, ranks), pts in sorted(lines.items()):
         pts.sort()
-        name = f"{backend}" + (f", {threads} threads" if threads else "") + (f", batch {batch}" if batch > 1 else "")
+        name = (f"{backend}" + (f", {ranks} ranks" if ranks > 1 else "") + (f", {threads} threads" if threads else "")
+                + (f", batch {batch}" if batch > 1 else ""))
         if label:
             name += f" ({label})"
         ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-" if batch == 1 else "s--", label=name)

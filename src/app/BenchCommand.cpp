@@ -22,6 +22,16 @@
 #include <sstream>
 
 namespace icedem {
+
+namespace {
+/// A CSV field in double quotes (a label may hold commas), inner quotes doubled.
+std::string csvQuoted(const std::string &text) {
+  std::string out = "\"";
+  for (char c : text)
+    out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+} // namespace
 namespace fs = std::filesystem;
 
 namespace {
@@ -171,9 +181,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.1f %8.1f\n", backend.c_str(), comm.size(),
                   o.batch, n, bonds, o.steps, pps, bps, deviceB, gbps, 1e6 * seconds / o.steps);
       std::fflush(stdout);
-      out << o.label << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << "," << o.steps
-          << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic << ","
-          << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "\n";
+      out << csvQuoted(o.label) << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << ","
+          << o.steps << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic
+          << "," << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "\n";
       out.flush();
     }
   }
