@@ -492,15 +492,7 @@ HostParticles Simulation::hostParticlesDistributed(bool fragments) const {
   if (!comm_->root())
     return h;
   const int n = nGlobal_;
-  h.x.resize(n);
-  h.v.resize(n);
-  h.w.resize(n);
-  h.f.resize(n);
-  h.t.resize(n);
-  h.radius.resize(n);
-  h.mass.resize(n);
-  h.flags.resize(n);
-  h.intactBonds.assign(n, 0);
+  h.resize(n);
   std::vector<int> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
   for (size_t k = 0; k < rec.size() / len; ++k) {

@@ -485,15 +485,7 @@ HostParticles Simulation::hostParticles(bool fragments) const {
     for (int i = 0; i < n; ++i)
       h.fragment[id(i)] = lh(i);
   }
-  h.x.resize(n);
-  h.v.resize(n);
-  h.w.resize(n);
-  h.f.resize(n);
-  h.t.resize(n);
-  h.radius.resize(n);
-  h.mass.resize(n);
-  h.flags.resize(n);
-  h.intactBonds.assign(n, 0);
+  h.resize(n);
   for (int i = 0; i < n; ++i) {
     const int k = id(i);
     h.x[k] = load3(x, i);

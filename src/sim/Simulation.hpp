@@ -20,6 +20,15 @@ struct HostParticles {
   std::vector<int> flags;
   std::vector<int> intactBonds;
   std::vector<int> fragment; ///< smallest id of the particle's fragment (filled on request)
+  /// Room for n particles (fragments apart), intact-bond counts zero.
+  void resize(int n) {
+    for (auto *a : {&x, &v, &w, &f, &t})
+      a->resize(n);
+    radius.resize(n);
+    mass.resize(n);
+    flags.resize(n);
+    intactBonds.assign(n, 0);
+  }
 };
 
 /// \brief Wall-clock seconds per labelled kernel (device fenced).
