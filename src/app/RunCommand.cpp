@@ -831,7 +831,9 @@ int infoMain(int threads, const char *argv0) {
             << "Kokkos version: " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
             << KOKKOS_VERSION % 100 << "\n"
             << "default execution space: " << backendName() << "\n"
-            << "concurrency: " << backendThreads() << "\n";
+            << "concurrency: " << backendThreads() << "\n"
+            << "MPI: " << (MpiSession::enabled() ? "on" : "off (build with tools/build.sh --mpi)") << ", "
+            << Comm::world().size() << (Comm::world().size() == 1 ? " rank" : " ranks") << "\n";
   std::ostringstream cfg;
   Kokkos::print_configuration(cfg, true);
   std::cout << cfg.str();
