@@ -825,6 +825,8 @@ int analyzeMain(const std::string &path) {
 
 int infoMain(int threads, const char *argv0) {
   KokkosSession kokkos(threads, argv0);
+  if (!Comm::world().root())
+    return kExitOk; // under mpirun: one report
   std::cout << "icedem "
             << "0.1.0"
             << "\n"
