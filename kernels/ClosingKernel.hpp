@@ -15,11 +15,10 @@
 /// the kick may update the velocity in the same pass without a race.
 #include "Reduce.hpp"
 #include "State.hpp"
-
-#include <cstring>
-#include "State.hpp"
 #include "models/ContactLaw.hpp"
 #include "models/WaterLaw.hpp"
+
+#include <cstring>
 
 namespace icedem {
 

@@ -25,6 +25,9 @@ struct RecordLayout {
 
 using RecordView = Kokkos::View<double **, Kokkos::LayoutRight, MemSpace>;
 
+/// \brief Doubles per particle of the per-step ghost update: position, velocity, spin.
+constexpr int kGhostState = 9;
+
 /// \brief The indices 0 .. n-1 (kernel "icedem::halo_iota").
 inline IntView firstIndices(int n) {
   IntView all("icedem::haloIndices", n);

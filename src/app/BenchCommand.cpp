@@ -22,8 +22,10 @@
 #include <sstream>
 
 namespace icedem {
+namespace fs = std::filesystem;
 
 namespace {
+
 /// A CSV field in double quotes (a label may hold commas), inner quotes doubled.
 std::string csvQuoted(const std::string &text) {
   std::string out = "\"";
@@ -31,10 +33,6 @@ std::string csvQuoted(const std::string &text) {
     out += c == '"' ? std::string("\"\"") : std::string(1, c);
   return out + "\"";
 }
-} // namespace
-namespace fs = std::filesystem;
-
-namespace {
 
 /// Bytes that one step must move per particle, counted kernel by kernel (FP64 state, each array
 /// element read or written once; partner reads assumed to hit the cache, which a sorted sheet

@@ -159,6 +159,14 @@ struct CaseRun {
   std::unique_ptr<SnapshotsFile> snapshots;
   std::string failure;
   bool done = false;
+  /// One record into loads.csv and loads.h5 (rank 0 holds them; elsewhere a no-op).
+  void writeRow(const std::vector<double> &row) {
+    for (size_t q = 0; q < row.size(); ++q)
+      loads << (q ? "," : "") << row[q];
+    loads << "\n";
+    if (loadsH5)
+      loadsH5->append(row);
+  }
   std::string casePath; ///< the case file as given (a restart reads the resolved copy)
   fs::path relDir;      ///< its folder relative to the run folder (checkpoint.h5 is there)
 
@@ -394,11 +402,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         return -1;
       };
       for (const auto &row : kept) {
-        for (size_t q = 0; q < row.size(); ++q)
-          c.loads << (q ? "," : "") << row[q];
-        c.loads << "\n";
-        if (c.loadsH5)
-          c.loadsH5->append(row);
+        c.writeRow(row);
         if (c.structureWall >= 0) {
           c.seriesT.push_back(row[0]);
           c.seriesFx.push_back(row[column("structure_Fx_N")]);
@@ -528,11 +532,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         const int k = c.loader - c.firstWall;
         c.bendingTest->add(displacement, wf[3 * k + 2], (long long)c.scene.bonds.size() - intact);
       }
-      for (size_t q = 0; q < row.size(); ++q)
-        c.loads << (q ? "," : "") << row[q];
-      c.loads << "\n";
-      if (c.loadsH5)
-        c.loadsH5->append(row);
+      c.writeRow(row);
     };
     // Snapshots for ParaView: positions, velocities, radii, intact bonds, fragments (the case's
     // own particles, in its own coordinates and ids).
@@ -745,13 +745,12 @@ int runMain(const RunOptions &options, const char *argv0) {
         status = kExitUnstable;
       }
     }
-    if (status == kExitOk && interrupted && writer) {
-      std::cerr << "icedem: interrupted at step " << sim.steps() << " (t = " << sim.time()
-                << " s); checkpoint written; continue with: icedem run --restart " << root.string() << "\n";
+    if (status == kExitOk && interrupted) {
+      if (writer)
+        std::cerr << "icedem: interrupted at step " << sim.steps() << " (t = " << sim.time()
+                  << " s); checkpoint written; continue with: icedem run --restart " << root.string() << "\n";
       status = kExitInterrupted;
     }
-    if (status == kExitOk && interrupted)
-      status = kExitInterrupted;
     if (writer && (sim.haloChecks().first > 0 || sim.haloChecks().second > 0))
       std::fprintf(stderr, "icedem: halo check: %lld rebuilds and %lld ghost updates verified on %d ranks\n",
                    sim.haloChecks().first, sim.haloChecks().second, comm.size());

@@ -105,9 +105,15 @@ std::vector<double> Comm::exchange(const std::vector<double> &send, int to, int 
   if (from < 0)
     nRecv = 0;
   std::vector<double> recv(static_cast<size_t>(nRecv));
-  MPI_Sendrecv(send.data(), int(nSend), MPI_DOUBLE, to < 0 ? MPI_PROC_NULL : to, tag + 1, recv.data(), int(nRecv),
-               MPI_DOUBLE, from < 0 ? MPI_PROC_NULL : from, tag + 1, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  exchange(send.data(), nSend, to, recv.data(), nRecv, from);
   return recv;
+}
+
+void Comm::exchange(const double *send, long long nSend, int to, double *recv, long long nRecv, int from) const {
+  const int tag = 8;
+  MPI_Sendrecv(send, to < 0 ? 0 : int(nSend), MPI_DOUBLE, to < 0 ? MPI_PROC_NULL : to, tag, recv,
+               from < 0 ? 0 : int(nRecv), MPI_DOUBLE, from < 0 ? MPI_PROC_NULL : from, tag, MPI_COMM_WORLD,
+               MPI_STATUS_IGNORE);
 }
 
 std::vector<double> Comm::allGather(const std::vector<double> &part) const {
@@ -170,6 +176,10 @@ std::vector<double> Comm::exchange(const std::vector<double> &, int to, int from
   if (to >= 0 || from >= 0)
     throw std::logic_error("Comm::exchange: no other rank without MPI");
   return {};
+}
+void Comm::exchange(const double *, long long, int to, double *, long long, int from) const {
+  if (to >= 0 || from >= 0)
+    throw std::logic_error("Comm::exchange: no other rank without MPI");
 }
 std::vector<double> Comm::allGather(const std::vector<double> &part) const { return part; }
 std::vector<std::vector<double>> Comm::gather(const std::vector<double> &part) const { return {part}; }

@@ -31,6 +31,8 @@ public:
   /// Sends `send` to rank `to` while receiving from rank `from` (either -1: nothing); returns
   /// what was received.
   std::vector<double> exchange(const std::vector<double> &send, int to, int from) const;
+  /// The same with sizes both sides know (the per-step ghost update): one message, no count.
+  void exchange(const double *send, long long nSend, int to, double *recv, long long nRecv, int from) const;
   /// Concatenation of every rank's `part` in rank order, on every rank.
   std::vector<double> allGather(const std::vector<double> &part) const;
   /// Every rank's `part`, at rank 0 (the others get an empty list).

@@ -26,7 +26,6 @@
 namespace icedem {
 
 namespace {
-constexpr int kGhostState = 9; // x, v, w
 constexpr double kUnbounded = 1e300;
 } // namespace
 
@@ -110,19 +109,14 @@ void Simulation::distributeScene(const Scene &scene, const std::vector<int> &row
     for (int s = 0; s < L.contactCap; ++s)
       r[L.contact(s)] = -1.0;
   }
-  std::vector<int> filled(n, 0);
-  for (const auto &b : scene.bonds) {
-    const double length = norm(scene.particles[b.j].x - scene.particles[b.i].x);
-    for (auto [a, o] : {std::pair<int, int>{b.i, b.j}, {b.j, b.i}}) {
-      const int s = filled[a]++;
-      if (slotOf[a] < 0)
-        continue;
-      double *r = rec.data() + size_t(slotOf[a]) * len;
-      r[L.bond(s)] = o;
-      r[L.bond(s) + 1] = 1.0;
-      r[L.bond(s) + 2] = length;
-    }
-  }
+  forEachBondRow(scene, [&](int a, int s, int o, double length) {
+    if (slotOf[a] < 0)
+      return;
+    double *r = rec.data() + size_t(slotOf[a]) * len;
+    r[L.bond(s)] = o;
+    r[L.bond(s) + 1] = 1.0;
+    r[L.bond(s) + 2] = length;
+  });
   indexOfId_ = IntView("icedem::indexOfId", n);
   const char *check = std::getenv("ICEDEM_CHECK_HALO");
   checkHalo_ = check && *check && std::string(check) != "0";
@@ -142,8 +136,7 @@ std::vector<double> Simulation::ownedRecords() const {
 }
 
 void Simulation::assemble(std::vector<double> records, int count, bool contactsMustBeHeld) {
-  const int P = comm_->size(), me = comm_->rank();
-  const int left = me > 0 ? me - 1 : -1, right = me + 1 < P ? me + 1 : -1;
+  const int left = leftRank(), right = rightRank();
   const int axis = params_.decompositionAxis;
   RecordLayout L{bonds_.capacity, contacts_.capacity, std::max(1, nWalls_)};
   const int len = L.length();
@@ -208,11 +201,20 @@ void Simulation::assemble(std::vector<double> records, int count, bool contactsM
   };
   sendLeft_ = toView(toLeft, "icedem::haloSendLeft");
   sendRight_ = toView(toRight, "icedem::haloSendRight");
+  auto buffers = [](int count, const char *label) {
+    GhostBuffers b;
+    b.device = RecordView(std::string(label), count, kGhostState);
+    b.host = Kokkos::create_mirror_view(b.device);
+    return b;
+  };
+  toLeft_ = buffers(int(toLeft.size()), "icedem::haloToLeft");
+  toRight_ = buffers(int(toRight.size()), "icedem::haloToRight");
+  fromLeftBuf_ = buffers(fromLeft_, "icedem::haloFromLeft");
+  fromRightBuf_ = buffers(fromRight_, "icedem::haloFromRight");
 }
 
 void Simulation::migrate() {
-  const int P = comm_->size(), me = comm_->rank();
-  const int left = me > 0 ? me - 1 : -1, right = me + 1 < P ? me + 1 : -1;
+  const int me = comm_->rank(), left = leftRank(), right = rightRank();
   const int axis = params_.decompositionAxis;
   const int len = recordLength();
   const int nOwned = particles_.nOwned;
@@ -244,35 +246,22 @@ void Simulation::migrate() {
 }
 
 void Simulation::updateGhosts() {
-  const int P = comm_->size(), me = comm_->rank();
-  const int left = me > 0 ? me - 1 : -1, right = me + 1 < P ? me + 1 : -1;
-  auto pack = [&](const IntView &list) {
-    RecordView buf("icedem::haloGhostSend", list.extent(0), kGhostState);
-    packGhostState(particles_, list, buf);
-    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), buf);
-    return std::vector<double>(h.data(), h.data() + h.size());
-  };
-  auto unpack = [&](const std::vector<double> &in, int first) {
-    const int count = int(in.size() / kGhostState);
-    RecordView buf("icedem::haloGhostRecv", count, kGhostState);
-    auto h = Kokkos::create_mirror_view(buf);
-    std::copy(in.begin(), in.end(), h.data());
-    Kokkos::deep_copy(buf, h);
-    unpackGhostState(buf, count, first, particles_);
-  };
-  const std::vector<double> fromLeft = comm_->exchange(pack(sendRight_), right, left);
-  const std::vector<double> fromRight = comm_->exchange(pack(sendLeft_), left, right);
-  if (int(fromLeft.size()) != fromLeft_ * kGhostState || int(fromRight.size()) != fromRight_ * kGhostState)
-    throw std::logic_error("Simulation: ghost update does not match the ghost layer");
-  unpack(fromLeft, particles_.nOwned);
-  unpack(fromRight, particles_.nOwned + fromLeft_);
+  // The buffers and both counts were fixed at the last rebuild: one message each way.
+  packGhostState(particles_, sendRight_, toRight_.device);
+  packGhostState(particles_, sendLeft_, toLeft_.device);
+  Kokkos::deep_copy(toRight_.host, toRight_.device);
+  Kokkos::deep_copy(toLeft_.host, toLeft_.device);
+  comm_->exchange(toRight_.host.data(), toRight_.host.size(), rightRank(), fromLeftBuf_.host.data(),
+                  fromLeftBuf_.host.size(), leftRank());
+  comm_->exchange(toLeft_.host.data(), toLeft_.host.size(), leftRank(), fromRightBuf_.host.data(),
+                  fromRightBuf_.host.size(), rightRank());
+  Kokkos::deep_copy(fromLeftBuf_.device, fromLeftBuf_.host);
+  Kokkos::deep_copy(fromRightBuf_.device, fromRightBuf_.host);
+  unpackGhostState(fromLeftBuf_.device, fromLeft_, particles_.nOwned, particles_);
+  unpackGhostState(fromRightBuf_.device, fromRight_, particles_.nOwned + fromLeft_, particles_);
   if (checkHalo_)
     checkHalo(false);
 }
-
-} // namespace icedem
-
-namespace icedem {
 
 Diagnostics Simulation::diagnostics(int idBegin, int idEnd) const {
   Diagnostics d = computeDiagnostics(particles_, idBegin, idEnd);
@@ -297,10 +286,6 @@ Diagnostics Simulation::diagnostics(int idBegin, int idEnd) const {
   return out;
 }
 
-} // namespace icedem
-
-namespace icedem {
-
 namespace {
 
 /// Records of every rank, at rank 0, in rank order (empty on the other ranks).
@@ -321,89 +306,105 @@ int findRoot(std::vector<int> &parent, int a) {
 
 } // namespace
 
+namespace {
+
+/// Where a checkpoint array sits in a record: the same names and element order as the one-rank
+/// checkpoint (Simulation::visitStateArrays), so that both layouts are one file format.
+struct CheckpointField {
+  const char *name;
+  char type; ///< 'd' double, 'i' integer, 'b' byte
+  enum Block { kHeadBlock, kBond, kCount, kContact, kWall } block;
+  int offset, components; ///< within the block entry
+};
+constexpr CheckpointField kCheckpointFields[] = {
+    {"x", 'd', CheckpointField::kHeadBlock, 0, 3},
+    {"v", 'd', CheckpointField::kHeadBlock, 3, 3},
+    {"w", 'd', CheckpointField::kHeadBlock, 6, 3},
+    {"f", 'd', CheckpointField::kHeadBlock, 9, 3},
+    {"t", 'd', CheckpointField::kHeadBlock, 12, 3},
+    {"x_ref", 'd', CheckpointField::kHeadBlock, 15, 3},
+    {"radius", 'd', CheckpointField::kHeadBlock, 18, 1},
+    {"mass", 'd', CheckpointField::kHeadBlock, 19, 1},
+    {"inertia", 'd', CheckpointField::kHeadBlock, 20, 1},
+    {"id", 'i', CheckpointField::kHeadBlock, 21, 1},
+    {"flags", 'i', CheckpointField::kHeadBlock, 22, 1},
+    {"bond_intact", 'b', CheckpointField::kBond, 1, 1},
+    {"bond_rest_length", 'd', CheckpointField::kBond, 2, 1},
+    {"bond_shear", 'd', CheckpointField::kBond, 3, 3},
+    {"bond_bending", 'd', CheckpointField::kBond, 6, 3},
+    {"bond_twist", 'd', CheckpointField::kBond, 9, 1},
+    {"contact_count", 'i', CheckpointField::kCount, 0, 1},
+    {"contact_partner_id", 'i', CheckpointField::kContact, 0, 1},
+    {"contact_history", 'd', CheckpointField::kContact, 1, 3},
+    {"wall_history", 'd', CheckpointField::kWall, 0, 3},
+};
+
+/// Calls f(record offset) for every element of `field` in one record, in the array's order.
+template <class F> void forEachElement(const CheckpointField &field, const RecordLayout &L, F &&f) {
+  const int slots = field.block == CheckpointField::kBond      ? L.bondCap
+                    : field.block == CheckpointField::kContact ? L.contactCap
+                    : field.block == CheckpointField::kWall    ? L.wallSlots
+                                                               : 1;
+  for (int s = 0; s < slots; ++s) {
+    const int base = field.block == CheckpointField::kBond      ? L.bond(s)
+                     : field.block == CheckpointField::kContact ? L.contact(s)
+                     : field.block == CheckpointField::kWall    ? L.wall(s)
+                     : field.block == CheckpointField::kCount   ? L.contactCount()
+                                                                : 0;
+    for (int c = 0; c < field.components; ++c)
+      f(base + field.offset + c);
+  }
+}
+
+} // namespace
+
 void Simulation::saveDistributed(CheckpointData &out, const std::string &p) const {
   RecordLayout L{bonds_.capacity, contacts_.capacity, std::max(1, nWalls_)};
   const int len = L.length();
-  std::vector<double> mine = ownedRecords();
   // The owner of each record travels with it (a restart on as many ranks keeps the owners).
-  const int nOwned = particles_.nOwned;
-  std::vector<double> owners(size_t(nOwned), double(comm_->rank()));
-  const std::vector<double> rec = gatherRecords(*comm_, mine);
-  std::vector<double> ownerAll;
-  for (const auto &part : comm_->gather(owners))
-    ownerAll.insert(ownerAll.end(), part.begin(), part.end());
+  const std::vector<double> rec = gatherRecords(*comm_, ownedRecords());
+  const std::vector<double> owners =
+      gatherRecords(*comm_, std::vector<double>(size_t(particles_.nOwned), double(comm_->rank())));
   if (!comm_->root())
     return;
   const int n = int(rec.size() / len);
-  // Index of each id in the gathered order: partners are stored as indices, as on one rank.
+  for (const CheckpointField &field : kCheckpointFields) {
+    const std::string name = p + field.name;
+    std::vector<double> *dv = field.type == 'd' ? &out.doubles[name] : nullptr;
+    std::vector<unsigned char> *bv = field.type == 'b' ? &out.bytes[name] : nullptr;
+    std::vector<long long> *iv = field.type == 'i' ? &out.ints[name] : nullptr;
+    for (int k = 0; k < n; ++k)
+      forEachElement(field, L, [&](int at) {
+        const double v = rec[size_t(k) * len + at];
+        if (dv)
+          dv->push_back(v);
+        else if (bv)
+          bv->push_back((unsigned char)v);
+        else
+          iv->push_back((long long)v);
+      });
+  }
+  // Partners as indices in the gathered order, as on one rank (a broken bond whose partner was
+  // not held points at its own particle).
   std::vector<int> at(nGlobal_, -1);
   for (int k = 0; k < n; ++k)
     at[int(rec[size_t(k) * len + 21])] = k;
-  auto &D = out.doubles;
-  auto &I = out.ints;
-  auto &B = out.bytes;
-  const char *vec3[6] = {"x", "v", "w", "f", "t", "x_ref"};
-  for (int q = 0; q < 6; ++q) {
-    auto &e = D[p + vec3[q]];
-    for (int k = 0; k < n; ++k)
-      for (int d = 0; d < 3; ++d)
-        e.push_back(rec[size_t(k) * len + 3 * q + d]);
-  }
-  for (auto [name, field] : {std::pair<const char *, int>{"radius", 18}, {"mass", 19}, {"inertia", 20}}) {
-    auto &e = D[p + name];
-    for (int k = 0; k < n; ++k)
-      e.push_back(rec[size_t(k) * len + field]);
-  }
-  for (auto [name, field] : {std::pair<const char *, int>{"id", 21}, {"flags", 22}}) {
-    auto &e = I[p + name];
-    for (int k = 0; k < n; ++k)
-      e.push_back((long long)rec[size_t(k) * len + field]);
-  }
-  auto &bp = I[p + "bond_partner"];
-  auto &bi = B[p + "bond_intact"];
-  auto &br = D[p + "bond_rest_length"];
-  auto &bsh = D[p + "bond_shear"];
-  auto &bbe = D[p + "bond_bending"];
-  auto &btw = D[p + "bond_twist"];
+  auto &bp = out.ints[p + "bond_partner"];
+  auto &cp = out.ints[p + "contact_partner"];
   for (int k = 0; k < n; ++k) {
     const double *r = rec.data() + size_t(k) * len;
     for (int s = 0; s < L.bondCap; ++s) {
-      const double *b = r + L.bond(s);
-      const int pid = int(b[0]);
+      const int pid = int(r[L.bond(s)]);
       bp.push_back(pid < 0 ? -1 : (at[pid] >= 0 ? at[pid] : k));
-      bi.push_back((unsigned char)b[1]);
-      br.push_back(b[2]);
-      for (int d = 0; d < 3; ++d) {
-        bsh.push_back(b[3 + d]);
-        bbe.push_back(b[6 + d]);
-      }
-      btw.push_back(b[9]);
     }
-  }
-  auto &cc = I[p + "contact_count"];
-  auto &cp = I[p + "contact_partner"];
-  auto &cpi = I[p + "contact_partner_id"];
-  auto &ch = D[p + "contact_history"];
-  auto &wh = D[p + "wall_history"];
-  for (int k = 0; k < n; ++k) {
-    const double *r = rec.data() + size_t(k) * len;
     const int count = int(r[L.contactCount()]);
-    cc.push_back(count);
     for (int s = 0; s < L.contactCap; ++s) {
       const int pid = int(r[L.contact(s)]);
-      cpi.push_back(pid);
       cp.push_back(s < count && pid >= 0 ? at[pid] : 0);
-      for (int d = 0; d < 3; ++d)
-        ch.push_back(r[L.contact(s) + 1 + d]);
     }
-    for (int w = 0; w < L.wallSlots; ++w)
-      for (int d = 0; d < 3; ++d)
-        wh.push_back(r[L.wall(w) + d]);
   }
-  auto &owner = I[p + "owner_rank"];
-  for (double o : ownerAll)
-    owner.push_back((long long)o);
-  I[p + "ranks"] = {comm_->size()};
+  out.ints[p + "owner_rank"].assign(owners.begin(), owners.end());
+  out.ints[p + "ranks"] = {comm_->size()};
 }
 
 void Simulation::loadDistributed(const CheckpointData &in, const std::string &p, int bondCap, int contactCap) {
@@ -423,59 +424,31 @@ void Simulation::loadDistributed(const CheckpointData &in, const std::string &p,
     if (owner == comm_->rank())
       mine.push_back(k);
   }
-  const char *vec3[6] = {"x", "v", "w", "f", "t", "x_ref"};
-  std::vector<const std::vector<double> *> v3;
-  for (const char *name : vec3)
-    v3.push_back(&in.d(p + name));
-  const auto &radius = in.d(p + "radius"), &mass = in.d(p + "mass"), &inertia = in.d(p + "inertia");
-  const auto &flags = in.i(p + "flags");
-  const auto &bp = in.i(p + "bond_partner");
-  const auto &bi = in.b(p + "bond_intact");
-  const auto &br = in.d(p + "bond_rest_length");
-  const auto &bsh = in.d(p + "bond_shear");
-  const auto &bbe = in.d(p + "bond_bending");
-  const auto &btw = in.d(p + "bond_twist");
-  const auto &cc = in.i(p + "contact_count");
-  const auto &cpi = in.i(p + "contact_partner_id");
-  const auto &ch = in.d(p + "contact_history");
-  const auto &wh = in.d(p + "wall_history");
-  if (wh.size() != size_t(n) * 3 * L.wallSlots)
-    throw std::runtime_error("checkpoint: wall histories do not match this case's walls");
   std::vector<double> rec(mine.size() * size_t(len), 0.0);
-  for (size_t m = 0; m < mine.size(); ++m) {
-    const size_t k = size_t(mine[m]);
-    double *r = rec.data() + m * len;
-    for (int q = 0; q < 6; ++q)
-      for (int d = 0; d < 3; ++d)
-        r[3 * q + d] = (*v3[q])[3 * k + d];
-    r[18] = radius[k];
-    r[19] = mass[k];
-    r[20] = inertia[k];
-    r[21] = double(id[k]);
-    r[22] = double(flags[k]);
-    for (int s = 0; s < bondCap; ++s) {
-      const size_t e = k * bondCap + s;
-      double *b = r + L.bond(s);
-      b[0] = bp[e] < 0 ? -1.0 : double(id[size_t(bp[e])]);
-      b[1] = bi[e];
-      b[2] = br[e];
-      for (int d = 0; d < 3; ++d) {
-        b[3 + d] = bsh[3 * e + d];
-        b[6 + d] = bbe[3 * e + d];
-      }
-      b[9] = btw[e];
+  for (const CheckpointField &field : kCheckpointFields) {
+    const std::string name = p + field.name;
+    const std::vector<double> *dv = field.type == 'd' ? &in.d(name) : nullptr;
+    const std::vector<unsigned char> *bv = field.type == 'b' ? &in.b(name) : nullptr;
+    const std::vector<long long> *iv = field.type == 'i' ? &in.i(name) : nullptr;
+    auto value = [&](size_t e) { return dv ? (*dv)[e] : bv ? double((*bv)[e]) : double((*iv)[e]); };
+    size_t perRecord = 0;
+    forEachElement(field, L, [&](int) { ++perRecord; });
+    const size_t total = dv ? dv->size() : bv ? bv->size() : iv->size();
+    if (total != perRecord * size_t(n))
+      throw std::runtime_error("checkpoint: " + name + " has " + std::to_string(total) + " values, expected " +
+                               std::to_string(perRecord * size_t(n)) + " (another case?)");
+    for (size_t m = 0; m < mine.size(); ++m) {
+      size_t e = size_t(mine[m]) * perRecord;
+      forEachElement(field, L, [&](int at) { rec[m * len + at] = value(e++); });
     }
-    r[L.contactCount()] = double(cc[k]);
-    for (int s = 0; s < contactCap; ++s) {
-      const size_t e = k * contactCap + s;
-      r[L.contact(s)] = double(cpi[e]);
-      for (int d = 0; d < 3; ++d)
-        r[L.contact(s) + 1 + d] = ch[3 * e + d];
-    }
-    for (int w = 0; w < L.wallSlots; ++w)
-      for (int d = 0; d < 3; ++d)
-        r[L.wall(w) + d] = wh[(k * L.wallSlots + w) * 3 + d];
   }
+  // Bond partners as ids (the records' convention); contact partners are found by id.
+  const auto &bp = in.i(p + "bond_partner");
+  for (size_t m = 0; m < mine.size(); ++m)
+    for (int s = 0; s < bondCap; ++s) {
+      const long long j = bp[size_t(mine[m]) * bondCap + s];
+      rec[m * len + L.bond(s)] = j < 0 ? -1.0 : double(id[size_t(j)]);
+    }
   // The live contact list is within reach + skin of where the particles were at its build;
   // they have moved up to half a skin each since: a ghost layer thicker by 1.5 skins holds it.
   const double width = ghostWidth_;
@@ -525,10 +498,6 @@ HostParticles Simulation::hostParticlesDistributed(bool fragments) const {
   }
   return h;
 }
-
-} // namespace icedem
-
-namespace icedem {
 
 void Simulation::checkHalo(bool afterRebuild) {
   // Brute force over every particle of the run: the owned ones of all ranks, gathered.

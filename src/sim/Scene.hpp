@@ -28,6 +28,17 @@ struct Scene {
   Vec3 beamExtents; ///< modelled extents of a [beam] sample (zero without one)
 };
 
+/// \brief Every bond row of a scene in the engine's slot order: f(particle, slot, partner, rest
+/// length) for each bond, first in the row of i, then in the row of j.
+template <class F> void forEachBondRow(const Scene &scene, F &&f) {
+  std::vector<int> filled(scene.particles.size(), 0);
+  for (const auto &b : scene.bonds) {
+    const double length = norm(scene.particles[b.j].x - scene.particles[b.i].x);
+    f(b.i, filled[b.i]++, b.j, length);
+    f(b.j, filled[b.j]++, b.i, length);
+  }
+}
+
 /// \brief Laws and numerical settings of a run.
 struct SimParams {
   ContactLaw particleContact, wallContact;

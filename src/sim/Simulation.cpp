@@ -119,16 +119,11 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
     auto intact = Kokkos::create_mirror_view(bonds_.intact);
     auto rest = Kokkos::create_mirror_view(bonds_.restLength);
     Kokkos::deep_copy(partner, -1);
-    std::fill(rowCount.begin(), rowCount.end(), 0);
-    for (const auto &b : scene.bonds) {
-      const double L = norm(scene.particles[b.j].x - scene.particles[b.i].x);
-      for (auto [a, c] : {std::pair<int, int>{b.i, b.j}, {b.j, b.i}}) {
-        const int s = rowCount[a]++;
-        partner(a, s) = c;
-        intact(a, s) = 1;
-        rest(a, s) = L;
-      }
-    }
+    forEachBondRow(scene, [&](int a, int s, int c, double length) {
+      partner(a, s) = c;
+      intact(a, s) = 1;
+      rest(a, s) = length;
+    });
     Kokkos::deep_copy(bonds_.partner, partner);
     Kokkos::deep_copy(bonds_.intact, intact);
     Kokkos::deep_copy(bonds_.restLength, rest);

@@ -3,6 +3,7 @@
 #include "../../kernels/Diagnostics.hpp"
 #include "../../kernels/SortByCell.hpp"
 #include "../../kernels/ClosingKernel.hpp"
+#include "../../kernels/Halo.hpp"
 #include "../io/Checkpoint.hpp"
 #include "../parallel/Comm.hpp"
 #include "Scene.hpp"
@@ -154,6 +155,8 @@ private:
   /// Position, velocity and spin of every ghost from its owner (each step without a rebuild).
   void updateGhosts();
   int ownerOf(double coordinate) const;
+  int leftRank() const { return comm_->rank() > 0 ? comm_->rank() - 1 : -1; }
+  int rightRank() const { return comm_->rank() + 1 < comm_->size() ? comm_->rank() + 1 : -1; }
   /// ICEDEM_CHECK_HALO=1: checks the decomposition against a brute-force gather of every particle
   /// (each owned once; ghosts exact copies of their owners; after a rebuild, every particle in
   /// reach of an owned one held). Throws std::logic_error on a mismatch.
@@ -168,6 +171,13 @@ private:
   double slabLo_ = -1e300, slabHi_ = 1e300, ghostWidth_ = 0.0;
   std::vector<double> slabBounds_; ///< size() + 1 bounds of the ranks' slabs
   IntView sendLeft_, sendRight_, indexOfId_;
+  /// Per-step ghost state (x, v, w) to and from each neighbour, sized at every rebuild; the host
+  /// copies are the MPI buffers.
+  struct GhostBuffers {
+    RecordView device;
+    RecordView::HostMirror host;
+  };
+  GhostBuffers toLeft_, toRight_, fromLeftBuf_, fromRightBuf_;
   int fromLeft_ = 0, fromRight_ = 0;
   bool checkHalo_ = false;
   long long haloRebuildChecks_ = 0, haloUpdateChecks_ = 0;
