@@ -663,6 +663,10 @@ int runMain(const RunOptions &options, const char *argv0) {
     for (const auto &[label, seconds] : sim.timers().seconds())
       kernels.add(label, seconds);
     const double runRate = double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-12);
+    // Memory: the simulation's own arrays per particle (every rank's share, ghosts included), and
+    // on a GPU what the device has in use, the CUDA context included (-1 where unknown).
+    const double stateBytesPerParticle = comm.sum(double(sim.stateBytes())) / double(sim.particleCount());
+    const double deviceBytesInUse = comm.sum(double(Simulation::deviceBytesInUse()));
     for (auto &cp : cases) {
       CaseRun &c = *cp;
       c.loads.close();
@@ -704,6 +708,8 @@ int runMain(const RunOptions &options, const char *argv0) {
           .add("particle_steps_per_s", runRate)
           .add("contact_rebuilds", sim.contactRebuilds())
           .add("sorts", sim.sorts())
+          .add("state_bytes_per_particle", stateBytesPerParticle)
+          .add("device_bytes_in_use", deviceBytesInUse < 0 ? -1.0 : deviceBytesInUse)
           .add("walls", walls)
           .add("spheres", spheres)
           .add("kernel_seconds", kernels);
