@@ -5,7 +5,7 @@
 
 namespace icedem {
 
-LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<double> &signedLoad) {
+LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<double> &signedLoad, double smoothing) {
   LoadStatistics s;
   const size_t n = std::min(t.size(), signedLoad.size());
   // The load is analysed in the direction of its mean: along the ice drift for x; for z down on an
@@ -42,35 +42,61 @@ LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<doubl
     sum2 += (F[k] - s.mean) * (F[k] - s.mean);
   s.std = std::sqrt(sum2 / double(m));
 
-  // Breaking peaks and the troughs between them.
-  const double threshold = s.mean + 0.5 * s.std;
+  // The breaking cycles are found on the load averaged over `smoothing` (a centred moving average,
+  // shortened at the ends): faster fluctuations are contacts of single particles, not failures of
+  // the sheet.
+  const double sampleStep = (t[n - 1] - t[start]) / double(m - 1);
+  const size_t half = sampleStep > 0.0 ? size_t(std::lround(0.5 * smoothing / sampleStep)) : 0;
+  s.smoothing = half > 0 ? double(2 * half + 1) * sampleStep : 0.0;
+  std::vector<double> prefix(m + 1, 0.0), S(n, 0.0);
+  for (size_t k = 0; k < m; ++k)
+    prefix[k + 1] = prefix[k] + F[start + k];
+  double sMean = 0.0, sVar = 0.0;
+  for (size_t k = 0; k < m; ++k) {
+    const size_t lo = k >= half ? k - half : 0, hi = std::min(m, k + half + 1);
+    S[start + k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
+    sMean += S[start + k];
+  }
+  sMean /= double(m);
+  for (size_t k = start; k < n; ++k)
+    sVar += (S[k] - sMean) * (S[k] - sMean);
+  const double sStd = std::sqrt(sVar / double(m));
+
+  // A breaking peak: the largest smoothed load before it falls below half of it, counted when it
+  // exceeds the smoothed mean plus half its standard deviation. Its force (for Fb) is the largest
+  // recorded load of that loading phase; the trough (for Fc) the least smoothed load between two
+  // breaking peaks.
+  const double threshold = sMean + 0.5 * sStd;
   std::vector<double> peakT, peakF, troughs;
-  double candidate = -1e300, candidateT = 0.0, trough = 1e300;
+  double candidate = -1e300, candidateT = 0.0, trough = 1e300, rawMax = -1e300;
   bool rising = true;
   for (size_t k = start; k < n; ++k) {
     if (rising) {
-      if (F[k] > candidate) {
-        candidate = F[k];
+      rawMax = std::max(rawMax, F[k]);
+      if (S[k] > candidate) {
+        candidate = S[k];
         candidateT = t[k];
       }
-      if (candidate > threshold && F[k] < 0.5 * candidate) {
+      if (candidate > threshold && S[k] < 0.5 * candidate) {
         if (!peakF.empty())
           troughs.push_back(trough);
-        peakF.push_back(candidate);
+        peakF.push_back(rawMax);
         peakT.push_back(candidateT);
         rising = false;
-        trough = F[k];
+        trough = S[k];
       }
     } else {
-      trough = std::min(trough, F[k]);
-      if (F[k] > threshold) { // loading again towards the next failure
+      trough = std::min(trough, S[k]);
+      if (S[k] > threshold) { // loading again towards the next failure
         rising = true;
-        candidate = F[k];
+        candidate = S[k];
         candidateT = t[k];
+        rawMax = F[k];
       }
     }
   }
   s.breakingPeaks = int(peakF.size());
+  s.breakingTimes = peakT;
   if (!peakF.empty()) {
     double acc = 0.0;
     for (double f : peakF)
@@ -108,6 +134,29 @@ LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<doubl
     }
   }
   return s;
+}
+
+BreakingLengthStatistics breakingLengths(const LoadStatistics &s, double iceSpeed) {
+  BreakingLengthStatistics b;
+  const double v = std::fabs(iceSpeed);
+  for (size_t k = 1; k < s.breakingTimes.size(); ++k)
+    b.lengths.push_back(v * (s.breakingTimes[k] - s.breakingTimes[k - 1]));
+  if (b.lengths.empty())
+    return b;
+  std::vector<double> sorted = b.lengths;
+  std::sort(sorted.begin(), sorted.end());
+  const size_t m = sorted.size();
+  double sum = 0.0, sum2 = 0.0;
+  for (double L : sorted)
+    sum += L;
+  b.mean = sum / double(m);
+  for (double L : sorted)
+    sum2 += (L - b.mean) * (L - b.mean);
+  b.std = std::sqrt(sum2 / double(m));
+  b.min = sorted.front();
+  b.max = sorted.back();
+  b.median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
+  return b;
 }
 
 } // namespace icedem

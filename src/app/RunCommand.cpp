@@ -78,7 +78,24 @@ private:
 };
 
 /// The load statistics of one direction (suffix "" for x, "_z" for z) into a summary.
-void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::string &suffix) {
+/// The speed of the ice relative to the structure along the drift x: the driven edges' velocity
+/// less the towing velocity (0 on fixed ground).
+double relativeIceSpeed(const CaseConfig &c) {
+  const double ice = c.plate.drivenEdges.empty() ? 0.0 : c.plate.driveVelocity[0];
+  const double body = c.structure.motion == "towed" ? c.structure.velocity[0] : 0.0;
+  return std::fabs(ice - body);
+}
+
+/// The span over which the load is averaged before its breaking cycles are counted: the time the
+/// ice takes to advance one particle diameter (faster load changes are contacts of single
+/// particles); 0 (no averaging) without a relative speed.
+double breakingSmoothing(const CaseConfig &c) {
+  const double v = relativeIceSpeed(c);
+  return v > 0.0 ? c.ice.diameter / v : 0.0;
+}
+
+void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::string &suffix,
+                       double iceSpeed) {
   summary.add("F0_N" + suffix, s.F0)
       .add("Fb_N" + suffix, s.Fb)
       .add("Fc_N" + suffix, s.Fc)
@@ -87,7 +104,23 @@ void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::
       .add("frequency_Hz" + suffix, s.frequencySpectrum)
       .add("frequency_peaks_Hz" + suffix, s.frequencyPeaks)
       .add("breaking_peaks" + suffix, s.breakingPeaks)
-      .add("load_sign" + suffix, s.sign);
+      .add("load_sign" + suffix, s.sign)
+      .add("analysis_smoothing_s" + suffix, s.smoothing);
+  if (iceSpeed > 0.0) {
+    const BreakingLengthStatistics b = breakingLengths(s, iceSpeed);
+    std::ostringstream list;
+    list.precision(6);
+    list << "[";
+    for (size_t k = 0; k < b.lengths.size(); ++k)
+      list << (k ? ", " : "") << b.lengths[k];
+    list << "]";
+    summary.add("breaking_length_mean_m" + suffix, b.mean)
+        .add("breaking_length_std_m" + suffix, b.std)
+        .add("breaking_length_min_m" + suffix, b.min)
+        .add("breaking_length_median_m" + suffix, b.median)
+        .add("breaking_length_max_m" + suffix, b.max)
+        .raw("breaking_lengths_m" + suffix, list.str());
+  }
 }
 
 } // namespace
@@ -720,9 +753,11 @@ int runMain(const RunOptions &options, const char *argv0) {
         summary.add("batch_cases", names.str()).add("batch_particles", sim.particleCount());
       }
       if (c.structureWall >= 0) {
-        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFx), "");
-        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFz), "_z");
-        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesSx), "_support");
+        const double v = relativeIceSpeed(c.config), tau = breakingSmoothing(c.config);
+        summary.add("ice_speed_m_per_s", v);
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFx, tau), "", v);
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFz, tau), "_z", v);
+        addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesSx, tau), "_support", v);
       }
       if (c.config.bending.present) {
         const BendingResult br = c.bendingTest->result();
@@ -813,13 +848,23 @@ int analyzeMain(const std::string &path) {
         cols[name] = readLoadColumn(path, name);
     if (!cols.count("time_s"))
       throw std::runtime_error(path + " has no time_s column");
+    // The ice speed for the breaking lengths: from the run's case.resolved.toml beside the file.
+    double iceSpeed = 0.0, smoothing = 0.0;
+    const fs::path resolved = fs::path(path).parent_path() / "case.resolved.toml";
+    if (fs::exists(resolved)) {
+      const CaseConfig c = loadCase(resolved.string(), {});
+      iceSpeed = relativeIceSpeed(c);
+      smoothing = breakingSmoothing(c);
+    }
     JsonObject out;
     out.add("file", path);
+    if (iceSpeed > 0.0)
+      out.add("ice_speed_m_per_s", iceSpeed);
     for (const auto &[column, suffix] : {std::pair<std::string, std::string>{"structure_Fx_N", ""},
                                          {"structure_Fz_N", "_z"},
                                          {"structure_support_Fx_N", "_support"}})
       if (cols.count(column))
-        addLoadStatistics(out, analyzeLoad(cols["time_s"], cols[column]), suffix);
+        addLoadStatistics(out, analyzeLoad(cols["time_s"], cols[column], smoothing), suffix, iceSpeed);
     std::cout << out.str() << "\n";
   } catch (const std::exception &e) {
     std::cerr << "icedem: error: " << e.what() << "\n";
