@@ -57,10 +57,11 @@ class Progress {
 public:
   Progress(double interval, bool quiet) : interval_(interval), quiet_(quiet), tty_(isatty(2)) {}
   bool due(double wall) const { return !quiet_ && wall - last_ >= interval_; }
-  void print(double wall, double t, double tEnd, long long step, long long steps, double pps, long long bonds,
-             long long bonds0) {
+  /// `wall` is the wall time since this process began stepping at step `firstStep` (a restart's).
+  void print(double wall, double t, double tEnd, long long firstStep, long long step, long long steps, double pps,
+             long long bonds, long long bonds0) {
     last_ = wall;
-    const double left = step > 0 ? wall * double(steps - step) / double(step) : NAN;
+    const double left = step > firstStep ? wall * double(steps - step) / double(step - firstStep) : NAN;
     std::fprintf(stderr, "%st = %.4g / %.4g s  step %lld / %lld  %.3g particle-steps/s  bonds %lld / %lld  left %s%s",
                  tty_ ? "\r" : "", t, tEnd, step, steps, pps, bonds, bonds0, formatDuration(left).c_str(),
                  tty_ ? "   " : "\n");
@@ -678,7 +679,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         const double wall = wallSeconds();
         const long long bonds = sim.intactBonds();
         if (writer)
-          progress.print(wall, sim.time(), double(runSteps) * params.dt, sim.steps(), runSteps,
+          progress.print(wall, sim.time(), double(runSteps) * params.dt, firstStep, sim.steps(), runSteps,
                          double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-9), bonds,
                          sim.bondCountInitial());
       }
