@@ -2,7 +2,8 @@
 """Pictures of icedem runs (matplotlib).
 
   plot_run.py RUN_DIR          load history (Fig. 8), its spectrum, and top views of the sheet at
-                               three snapshot times coloured by broken bonds (Fig. 7)
+                               three snapshot times coloured by broken bonds (Fig. 7), and a
+                               histogram of the ice-breaking lengths
   plot_run.py SWEEP_DIR        over a folder of runs (e.g. runs/hsva): mean and maximum load and
                                load frequency against the structure's speed (Fig. 11)
 
@@ -31,9 +32,16 @@ def plot_history(run):
     loads = read_loads(run)
     t = loads["time_s"]
     fig, axes = plt.subplots(3, 1, figsize=(8, 8))
+    summary = read_summary(run)
+    tau = summary.get("analysis_smoothing_s", 0.0)
     for ax, key, label in [(axes[0], "structure_Fx_N", "Fx [N]"), (axes[1], "structure_Fz_N", "Fz [N]")]:
         if key in loads:
-            ax.plot(t, loads[key], lw=0.6)
+            ax.plot(t, loads[key], lw=0.6, label="recorded")
+            w = int(round(tau / (t[1] - t[0]))) if len(t) > 1 and tau > 0 else 0
+            if w > 1:
+                ax.plot(t, np.convolve(loads[key], np.ones(w) / w, mode="same"), lw=1.2,
+                        label=f"averaged over {tau:.3g} s (breaking cycles)")
+                ax.legend(loc="upper right", fontsize=8)
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
     axes[1].set_xlabel("time [s]")
@@ -53,6 +61,28 @@ def plot_history(run):
     fig.suptitle(title)
     fig.tight_layout()
     fig.savefig(run / "loads.png", dpi=120)
+    plt.close(fig)
+
+
+def read_summary(run):
+    path = run / "summary.json"
+    return json.loads(path.read_text()) if path.exists() else {}
+
+
+def plot_breaking_lengths(run):
+    """Histogram of the ice-breaking lengths (ice advance between failures) of summary.json."""
+    lengths = read_summary(run).get("breaking_lengths_m", [])
+    if len(lengths) < 3:
+        return
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.hist(lengths, bins=max(5, len(lengths) // 3), edgecolor="black")
+    ax.axvline(np.mean(lengths), color="C3", label=f"mean {np.mean(lengths):.3g} m")
+    ax.set_xlabel("ice-breaking length [m]")
+    ax.set_ylabel("breaking cycles")
+    ax.set_title(f"{len(lengths)} breaking cycles")
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(run / "breaking_lengths.png", dpi=120)
     plt.close(fig)
 
 
@@ -129,10 +159,12 @@ def main():
     if (root / "loads.csv").exists():
         plot_history(root)
         plot_snapshots(root)
+        plot_breaking_lengths(root)
     else:
         for run in sorted(p.parent for p in root.glob("*/loads.csv")):
             plot_history(run)
             plot_snapshots(run)
+            plot_breaking_lengths(run)
         plot_sweep(root)
 
 
