@@ -3,7 +3,7 @@
 
   plot_run.py RUN_DIR          load history (Fig. 8), its spectrum, and top views of the sheet at
                                three snapshot times coloured by broken bonds (Fig. 7), and a
-                               histogram of the ice-breaking lengths
+                               histogram of the ice-breaking lengths and of the broken pieces' sizes
   plot_run.py SWEEP_DIR        over a folder of runs (e.g. runs/hsva): mean and maximum load and
                                load frequency against the structure's speed (Fig. 11)
 
@@ -86,6 +86,45 @@ def plot_breaking_lengths(run):
     plt.close(fig)
 
 
+def plot_broken_pieces(run):
+    """Sizes of the broken pieces at the last snapshot (the paper's "size of broken blocks"): every
+    fragment but the largest (the sheet) with two particles or more; a piece's area is its
+    particles' hexagonal cells (2 sqrt(3) r^2 each), its size the side of the square of that area.
+    Writes broken_pieces.png and broken_pieces.csv."""
+    path = run / "snapshots.h5"
+    if not path.exists():
+        return
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        keys = sorted(f["snapshots"].keys(), key=int)
+        if not keys:
+            return
+        g = f["snapshots"][keys[-1]]
+        fragment, radius, time = g["fragment"][:], g["radius"][:], g.attrs["time"]
+    ids, inverse, counts = np.unique(fragment, return_inverse=True, return_counts=True)
+    area = np.bincount(inverse, weights=2.0 * np.sqrt(3.0) * radius**2)
+    order = np.argsort(counts)[::-1]
+    pieces = [k for k in order[1:] if counts[k] >= 2]
+    with open(run / "broken_pieces.csv", "w") as out:
+        out.write("particles,area_m2,size_m\n")
+        for k in pieces:
+            out.write(f"{counts[k]},{area[k]:.6g},{np.sqrt(area[k]):.6g}\n")
+    if len(pieces) < 3:
+        return
+    sizes = np.sqrt(area[pieces])
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.hist(sizes, bins=np.logspace(np.log10(sizes.min()), np.log10(sizes.max()), 12), edgecolor="black")
+    ax.set_xscale("log")
+    ax.set_xlabel("broken piece size sqrt(area) [m]")
+    ax.set_ylabel("pieces")
+    ax.set_title(f"t = {time:.2f} s: {len(pieces)} pieces of 2 particles or more, "
+                 f"{int(np.sum(counts == 1))} single particles")
+    fig.tight_layout()
+    fig.savefig(run / "broken_pieces.png", dpi=120)
+    plt.close(fig)
+
+
 def plot_snapshots(run):
     path = run / "snapshots.h5"
     if not path.exists():
@@ -160,11 +199,13 @@ def main():
         plot_history(root)
         plot_snapshots(root)
         plot_breaking_lengths(root)
+        plot_broken_pieces(root)
     else:
         for run in sorted(p.parent for p in root.glob("*/loads.csv")):
             plot_history(run)
             plot_snapshots(run)
             plot_breaking_lengths(run)
+            plot_broken_pieces(run)
         plot_sweep(root)
 
 
