@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Runs a case (or a batch) to its end in segments of SEG seconds of wall time, each one stopping
+# with a checkpoint and the next continuing from it, so that a long run fits jobs with a wall-time
+# limit, and survives the loss of a node up to its last segment. With --pack DIR, every segment
+# also leaves the run folder packed in DIR (one archive for the top folder, one per case), and a
+# run folder missing at the start is unpacked from there.
+#   tools/segments.sh [--pack DIR] [--icedem BINARY] RUN_DIR SEG [case.toml ...]
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+icedem=$repo/build/icedem pack=""
+while [ $# -gt 0 ]; do
+  case $1 in
+  --pack) pack=$(cd "$2" && pwd); shift 2 ;;
+  --icedem) icedem=$2; shift 2 ;;
+  *) break ;;
+  esac
+done
+[ $# -ge 2 ] || { sed -n 2,8p "$0"; exit 2; }
+run=$1 seg=$2; shift 2
+mkdir -p "$(dirname "$run")"
+name=$(basename "$run") parent=$(cd "$(dirname "$run")" && pwd)
+if [ -n "$pack" ] && [ ! -d "$run" ] && ls "$pack/$name".*.tgz >/dev/null 2>&1; then
+  for f in "$pack/$name".*.tgz; do tar xzf "$f" -C "$parent"; done
+fi
+while true; do
+  rc=0
+  if [ -f "$run/checkpoint.h5" ]; then
+    "$icedem" run --restart "$run" --wall-limit "$seg" || rc=$?
+  else
+    [ $# -gt 0 ] || { echo "segments.sh: $run has no checkpoint and no case was given" >&2; exit 2; }
+    "$icedem" run "$@" -o "$run" --wall-limit "$seg" || rc=$?
+  fi
+  if [ -n "$pack" ]; then
+    (cd "$parent" && tar czf "$pack/$name.top.tmp" --exclude="$name/*/*" "$name" && mv "$pack/$name.top.tmp" "$pack/$name.top.tgz"
+     for d in "$name"/*/; do [ -d "$d" ] || continue; c=$(basename "$d")
+       tar czf "$pack/$name.$c.tmp" "$name/$c" && mv "$pack/$name.$c.tmp" "$pack/$name.$c.tgz"; done)
+  fi
+  echo "segments.sh: segment ended with status $rc at $(date +%T)" >&2
+  [ $rc -eq 4 ] || exit $rc # 4: stopped at the wall-time limit with a checkpoint; 0: finished
+done
