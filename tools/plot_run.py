@@ -3,7 +3,8 @@
 
   plot_run.py RUN_DIR          load history (Fig. 8), its spectrum, and top views of the sheet at
                                three snapshot times coloured by broken bonds (Fig. 7), and a
-                               histogram of the ice-breaking lengths and of the broken pieces' sizes
+                               histogram of the ice-breaking lengths and of the broken pieces' sizes, and
+                               top and side views of the broken pieces at the last snapshot
   plot_run.py SWEEP_DIR        over a folder of runs (e.g. runs/hsva): mean and maximum load and
                                load frequency against the structure's speed (Fig. 11)
 
@@ -125,6 +126,42 @@ def plot_broken_pieces(run):
     plt.close(fig)
 
 
+def plot_fragments(run):
+    """Top and side views of the last snapshot coloured by fragment (the intact sheet and the five
+    largest broken pieces; the rest grey): where the broken floes went, over, under or aside the
+    sheet. Writes fragments.png."""
+    path = run / "snapshots.h5"
+    if not path.exists():
+        return
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        keys = sorted(f["snapshots"].keys(), key=int)
+        if not keys:
+            return
+        g = f["snapshots"][keys[-1]]
+        x, fragment, time = g["position"][:], g["fragment"][:], g.attrs["time"]
+    ids, inverse, counts = np.unique(fragment, return_inverse=True, return_counts=True)
+    largest = np.argsort(counts)[::-1][:6]
+    colour = np.full(len(x), 6)
+    for rank, k in enumerate(largest):
+        colour[inverse == k] = rank
+    cmap = matplotlib.colors.ListedColormap(["#4c72b0", "#dd8452", "#55a868", "#c44e52", "#8172b3", "#937860", "#cccccc"])
+    fig, axes = plt.subplots(2, 1, figsize=(8, 9), gridspec_kw={"height_ratios": [3, 1]})
+    axes[0].scatter(x[:, 0], x[:, 1], c=colour, s=2, cmap=cmap, vmin=-0.5, vmax=6.5)
+    axes[0].set_aspect("equal")
+    axes[0].set_ylabel("y [m]")
+    axes[0].set_title(f"t = {time:.2f} s: the sheet (blue) and the five largest broken pieces "
+                      f"({', '.join(str(counts[k]) for k in largest[1:])} particles)", fontsize=9)
+    axes[1].scatter(x[:, 0], x[:, 2], c=colour, s=2, cmap=cmap, vmin=-0.5, vmax=6.5)
+    axes[1].set_xlabel("x [m]")
+    axes[1].set_ylabel("z [m]")
+    axes[1].set_xlim(axes[0].get_xlim())
+    fig.tight_layout()
+    fig.savefig(run / "fragments.png", dpi=120)
+    plt.close(fig)
+
+
 def plot_snapshots(run):
     path = run / "snapshots.h5"
     if not path.exists():
@@ -200,12 +237,14 @@ def main():
         plot_snapshots(root)
         plot_breaking_lengths(root)
         plot_broken_pieces(root)
+        plot_fragments(root)
     else:
         for run in sorted(p.parent for p in root.glob("*/loads.csv")):
             plot_history(run)
             plot_snapshots(run)
             plot_breaking_lengths(run)
             plot_broken_pieces(run)
+            plot_fragments(run)
         plot_sweep(root)
 
 
