@@ -3,6 +3,7 @@
 #include "CliRun.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace fs = std::filesystem;
 using namespace icedem::test;
@@ -29,6 +30,18 @@ TEST(HsvaRegression, ShortRunLoadsTheConeAlongPlusX) {
   EXPECT_GT(F0z, 1.0);
   EXPECT_LT(F0z, F0); // a 61.4 deg cone: mostly horizontal load
   EXPECT_TRUE(fs::exists(out / "loads.h5"));
+  // The breaking cycles are counted on the load averaged over D / v = 32 mm / 0.38 m/s = 84 ms,
+  // to the nearest odd number of 1 ms records; `icedem analyze` recomputes every statistic of
+  // the summary from loads.h5 (written in full precision) and the resolved case beside it.
+  EXPECT_EQ(jsonNumber(s, "ice_speed_m_per_s"), 0.38);
+  EXPECT_NEAR(jsonNumber(s, "analysis_smoothing_s"), 0.032 / 0.38, 1.1e-3);
+  const std::string cmd = icedemBinary() + " analyze " + (out / "loads.h5").string() + " > " +
+                          (out / "analysis.json").string() + " 2>/dev/null";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const std::string a = readFile(out / "analysis.json");
+  for (const char *key : {"F0_N", "Fb_N", "Fc_N", "mean_N", "std_N", "frequency_Hz", "breaking_peaks",
+                          "analysis_smoothing_s", "F0_N_z", "Fb_N_z", "ice_speed_m_per_s"})
+    EXPECT_NEAR(jsonNumber(a, key), jsonNumber(s, key), 1e-9 * std::abs(jsonNumber(s, key))) << key;
   fs::remove_all(out);
 }
 

@@ -11,9 +11,9 @@ struct LoadStatistics {
   double F0 = 0.0, Fb = 0.0, Fc = 0.0, mean = 0.0, std = 0.0;
   double frequencySpectrum = 0.0, frequencyPeaks = 0.0;
   int breakingPeaks = 0;
-  std::vector<double> breakingTimes; ///< times of the breaking peaks [s]
+  std::vector<double> breakingTimes;         ///< times of the breaking peaks [s]
   double windowStart = 0.0, windowEnd = 0.0; ///< analysed time span [s]
-  int sign = 1; ///< the direction analysed: +1 along the axis, -1 against it (the mean's sign)
+  int sign = 1;           ///< the direction analysed: +1 along the axis, -1 against it (the mean's sign)
   double smoothing = 0.0; ///< span of the moving average the breaking cycles were found on [s]
 };
 

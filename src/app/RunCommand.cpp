@@ -95,8 +95,7 @@ double breakingSmoothing(const CaseConfig &c) {
   return v > 0.0 ? c.ice.diameter / v : 0.0;
 }
 
-void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::string &suffix,
-                       double iceSpeed) {
+void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::string &suffix, double iceSpeed) {
   summary.add("F0_N" + suffix, s.F0)
       .add("Fb_N" + suffix, s.Fb)
       .add("Fc_N" + suffix, s.Fc)
