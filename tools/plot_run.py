@@ -87,23 +87,35 @@ def plot_breaking_lengths(run):
     plt.close(fig)
 
 
-def plot_broken_pieces(run):
-    """Sizes of the broken pieces at the last snapshot (the paper's "size of broken blocks"): every
-    fragment but the largest (the sheet) with two particles or more; a piece's area is its
-    particles' hexagonal cells (2 sqrt(3) r^2 each), its size the side of the square of that area.
-    Writes broken_pieces.png and broken_pieces.csv."""
+def last_snapshot(run):
+    """The last snapshot of snapshots.h5 (position, radius, time) with each particle's fragment as
+    an index into fragment_size (particles per fragment); None without one."""
     path = run / "snapshots.h5"
     if not path.exists():
-        return
+        return None
     import h5py
 
     with h5py.File(path, "r") as f:
         keys = sorted(f["snapshots"].keys(), key=int)
         if not keys:
-            return
+            return None
         g = f["snapshots"][keys[-1]]
-        fragment, radius, time = g["fragment"][:], g["radius"][:], g.attrs["time"]
-    ids, inverse, counts = np.unique(fragment, return_inverse=True, return_counts=True)
+        snap = {"position": g["position"][:], "radius": g["radius"][:], "time": g.attrs["time"]}
+        fragment = g["fragment"][:]
+    _, snap["fragment_index"], snap["fragment_size"] = np.unique(fragment, return_inverse=True, return_counts=True)
+    return snap
+
+
+def plot_broken_pieces(run):
+    """Sizes of the broken pieces at the last snapshot (the paper's "size of broken blocks"): every
+    fragment but the largest (the sheet) with two particles or more; a piece's area is its
+    particles' hexagonal cells (2 sqrt(3) r^2 each), its size the side of the square of that area.
+    Writes broken_pieces.png and broken_pieces.csv."""
+    snap = last_snapshot(run)
+    if snap is None:
+        return
+    radius, time = snap["radius"], snap["time"]
+    inverse, counts = snap["fragment_index"], snap["fragment_size"]
     area = np.bincount(inverse, weights=2.0 * np.sqrt(3.0) * radius**2)
     order = np.argsort(counts)[::-1]
     pieces = [k for k in order[1:] if counts[k] >= 2]
@@ -130,18 +142,11 @@ def plot_fragments(run):
     """Top and side views of the last snapshot coloured by fragment (the intact sheet and the five
     largest broken pieces; the rest grey): where the broken floes went, over, under or aside the
     sheet. Writes fragments.png."""
-    path = run / "snapshots.h5"
-    if not path.exists():
+    snap = last_snapshot(run)
+    if snap is None:
         return
-    import h5py
-
-    with h5py.File(path, "r") as f:
-        keys = sorted(f["snapshots"].keys(), key=int)
-        if not keys:
-            return
-        g = f["snapshots"][keys[-1]]
-        x, fragment, time = g["position"][:], g["fragment"][:], g.attrs["time"]
-    ids, inverse, counts = np.unique(fragment, return_inverse=True, return_counts=True)
+    x, time = snap["position"], snap["time"]
+    inverse, counts = snap["fragment_index"], snap["fragment_size"]
     largest = np.argsort(counts)[::-1][:6]
     colour = np.full(len(x), 6)
     for rank, k in enumerate(largest):

@@ -2,8 +2,24 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
+#include <utility>
 
 namespace icedem {
+
+namespace {
+/// Mean and (population) standard deviation of [first, last).
+template <class It> std::pair<double, double> meanAndStd(It first, It last) {
+  const double m = double(last - first);
+  double sum = 0.0, sum2 = 0.0;
+  for (It k = first; k != last; ++k)
+    sum += *k;
+  const double mean = sum / m;
+  for (It k = first; k != last; ++k)
+    sum2 += (*k - mean) * (*k - mean);
+  return {mean, std::sqrt(sum2 / m)};
+}
+} // namespace
 
 LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<double> &signedLoad, double smoothing) {
   LoadStatistics s;
@@ -31,16 +47,8 @@ LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<doubl
   s.windowStart = t[start];
   s.windowEnd = t[n - 1];
   const size_t m = n - start;
-  double sum = 0.0, sum2 = 0.0;
-  s.F0 = F[start];
-  for (size_t k = start; k < n; ++k) {
-    sum += F[k];
-    s.F0 = std::max(s.F0, F[k]);
-  }
-  s.mean = sum / double(m);
-  for (size_t k = start; k < n; ++k)
-    sum2 += (F[k] - s.mean) * (F[k] - s.mean);
-  s.std = std::sqrt(sum2 / double(m));
+  s.F0 = *std::max_element(F.begin() + start, F.end());
+  std::tie(s.mean, s.std) = meanAndStd(F.begin() + start, F.end());
 
   // The breaking cycles are found on the load averaged over `smoothing` (a centred moving average,
   // shortened at the ends): faster fluctuations are contacts of single particles, not failures of
@@ -51,16 +59,11 @@ LoadStatistics analyzeLoad(const std::vector<double> &t, const std::vector<doubl
   std::vector<double> prefix(m + 1, 0.0), S(n, 0.0);
   for (size_t k = 0; k < m; ++k)
     prefix[k + 1] = prefix[k] + F[start + k];
-  double sMean = 0.0, sVar = 0.0;
   for (size_t k = 0; k < m; ++k) {
     const size_t lo = k >= half ? k - half : 0, hi = std::min(m, k + half + 1);
     S[start + k] = (prefix[hi] - prefix[lo]) / double(hi - lo);
-    sMean += S[start + k];
   }
-  sMean /= double(m);
-  for (size_t k = start; k < n; ++k)
-    sVar += (S[k] - sMean) * (S[k] - sMean);
-  const double sStd = std::sqrt(sVar / double(m));
+  const auto [sMean, sStd] = meanAndStd(S.begin() + start, S.end());
 
   // A breaking peak: the largest smoothed load before it falls below half of it, counted when it
   // exceeds the smoothed mean plus half its standard deviation. Its force (for Fb) is the largest
@@ -146,13 +149,7 @@ BreakingLengthStatistics breakingLengths(const LoadStatistics &s, double iceSpee
   std::vector<double> sorted = b.lengths;
   std::sort(sorted.begin(), sorted.end());
   const size_t m = sorted.size();
-  double sum = 0.0, sum2 = 0.0;
-  for (double L : sorted)
-    sum += L;
-  b.mean = sum / double(m);
-  for (double L : sorted)
-    sum2 += (L - b.mean) * (L - b.mean);
-  b.std = std::sqrt(sum2 / double(m));
+  std::tie(b.mean, b.std) = meanAndStd(sorted.begin(), sorted.end());
   b.min = sorted.front();
   b.max = sorted.back();
   b.median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);

@@ -108,18 +108,12 @@ void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::
       .add("analysis_smoothing_s" + suffix, s.smoothing);
   if (iceSpeed > 0.0) {
     const BreakingLengthStatistics b = breakingLengths(s, iceSpeed);
-    std::ostringstream list;
-    list.precision(6);
-    list << "[";
-    for (size_t k = 0; k < b.lengths.size(); ++k)
-      list << (k ? ", " : "") << b.lengths[k];
-    list << "]";
     summary.add("breaking_length_mean_m" + suffix, b.mean)
         .add("breaking_length_std_m" + suffix, b.std)
         .add("breaking_length_min_m" + suffix, b.min)
         .add("breaking_length_median_m" + suffix, b.median)
         .add("breaking_length_max_m" + suffix, b.max)
-        .raw("breaking_lengths_m" + suffix, list.str());
+        .add("breaking_lengths_m" + suffix, b.lengths);
   }
 }
 

@@ -11,15 +11,13 @@ namespace icedem {
 
 class JsonObject {
 public:
-  JsonObject &add(const std::string &key, double v) {
-    std::ostringstream s;
-    if (std::isfinite(v)) {
-      s.precision(12);
-      s << v;
-    } else {
-      s << "null";
-    }
-    return raw(key, s.str());
+  JsonObject &add(const std::string &key, double v) { return raw(key, number(v)); }
+  /// An array of numbers.
+  JsonObject &add(const std::string &key, const std::vector<double> &v) {
+    std::string out = "[";
+    for (size_t k = 0; k < v.size(); ++k)
+      out += (k ? ", " : "") + number(v[k]);
+    return raw(key, out + "]");
   }
   JsonObject &add(const std::string &key, long long v) { return raw(key, std::to_string(v)); }
   JsonObject &add(const std::string &key, int v) { return raw(key, std::to_string(v)); }
@@ -36,6 +34,14 @@ public:
     for (size_t k = 0; k < items_.size(); ++k)
       out += pad + quote(items_[k].first) + ": " + items_[k].second + (k + 1 < items_.size() ? ",\n" : "\n");
     return out + std::string(indent, ' ') + "}";
+  }
+  static std::string number(double v) {
+    if (!std::isfinite(v))
+      return "null";
+    std::ostringstream s;
+    s.precision(12);
+    s << v;
+    return s.str();
   }
   static std::string quote(const std::string &s) {
     std::string o = "\"";
