@@ -125,6 +125,12 @@ TEST(BadInput, InconsistentStiffness) {
   expectRejected(p.string() + " --set ice.youngs_modulus=1e7", {"youngs_modulus", "kn", "exactly one"});
 }
 
+TEST(BadInput, RandomPlateOfSeveralLayers) {
+  const auto p = writeCase("valid.toml", kValid);
+  expectRejected(p.string() + " --set plate.packing=\"random\" --set plate.layers=2",
+                 {"plate.packing = \"random\"", "one layer", "plate.layers = 2", "allowed: 1"});
+}
+
 // A batch runs cases side by side in one engine: they must share every law, and hold no wall
 // that reaches across (a plane or cylinder).
 TEST(BadInput, BatchOfDifferentPhysics) {

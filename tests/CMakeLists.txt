@@ -13,6 +13,7 @@ add_executable(icedem_tests
   BendingTest.cpp
   StructureTest.cpp
   WaterTest.cpp
+  PlateTest.cpp
   HsvaTest.cpp
   LoadAnalysisTest.cpp
   RestartTest.cpp)

@@ -52,11 +52,19 @@ struct BondConfig {
   double dampingRatio = -1.0; ///< bond viscous damping ratio; < 0: that of e_pp
 };
 
+/// The random plate's packing density: the fraction of the sheet's area its particles' equators
+/// cover. Dense, below the 2-D random close packing of discs (about 0.84), which the relaxation of
+/// a polydisperse packing does not reliably reach; the hexagonal lattice covers 0.907.
+constexpr double kPlateRandomAreaFraction = 0.80;
+
 struct PlateConfig {
   bool present = false;
   double length = 1.0, width = 1.0;     ///< along x and y [m]
   int layers = 1;                       ///< particle layers through the thickness
-  std::string packing = "hex";          ///< "hex" (in-plane triangular) or "cubic"
+  std::string packing = "hex";          ///< "hex" (in-plane triangular), "cubic" or "random" (one layer)
+  int seed = 1;                         ///< random packing seed
+  double polydispersity = 0.1;          ///< random packing: radii uniform in (1 +- p) D / 2
+  double bondGapRatio = 0.1;            ///< random packing: bond pairs whose surface gap <= ratio x D
   Array3 origin{0.0, 0.0, 0.0};         ///< lower corner of the plate's particle centres
   std::vector<std::string> fixedEdges;  ///< of "x-", "x+", "y-", "y+"
   std::vector<std::string> drivenEdges; ///< edges whose particles move at drive_velocity

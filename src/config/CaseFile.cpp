@@ -140,7 +140,10 @@ void describePlate(PlateConfig &c, Table &t) {
   t.num("length", c.length, above(0), "extent along x [m]");
   t.num("width", c.width, above(0), "extent along y [m]");
   t.integer("layers", c.layers, between(1, 1000), "particle layers through the thickness");
-  t.str("packing", c.packing, {"hex", "cubic"}, "in-plane packing");
+  t.str("packing", c.packing, {"hex", "cubic", "random"}, "in-plane packing");
+  t.integer("seed", c.seed, between(0, 2147483647), "random packing seed");
+  t.num("polydispersity", c.polydispersity, {0, 0.5, true, false}, "random packing: radius spread (1 +- p) D/2");
+  t.num("bond_gap_ratio", c.bondGapRatio, between(0, 1), "random packing: bond surface gaps up to this x D");
   t.vec3("origin", c.origin, "lower corner of the particle centres [m]");
   t.strList("fixed_edges", c.fixedEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles are fixed");
   t.strList("driven_edges", c.drivenEdges, {"x-", "x+", "y-", "y+"}, "edges whose particles move at drive_velocity");
@@ -430,6 +433,9 @@ void checkCrossFields(const CaseConfig &c) {
     throw ConfigError(f + ": [bond] salinity and temperature go together; give both or neither");
   if (!c.plate.present && !c.beam.present && c.spheres.empty())
     throw ConfigError(f + ": the case has no particles: give a [plate], a [beam] or at least one [[sphere]]");
+  if (c.plate.present && c.plate.packing == "random" && c.plate.layers != 1)
+    throw ConfigError(f + ": plate.packing = \"random\" builds one layer of particles; plate.layers = " +
+                      std::to_string(c.plate.layers) + " (allowed: 1)");
   if (c.plate.floating && !c.water.present)
     throw ConfigError(f + ": plate.floating = true needs a [water] table");
   if (c.structure.present && c.structure.shape == "profile") {

@@ -79,18 +79,23 @@ namespace {
 /// Dense random packing of spheres in the box [0, size]: random centres, radii grown from 70% to
 /// full size while overlaps with neighbours and the box faces are relaxed (each overlapping pair
 /// pushed apart by half its overlap per sweep), then relaxed until the largest overlap is below
-/// 0.2% of the mean diameter.
+/// 0.2% of the mean diameter. `planar`: every centre in the plane z = 0 and the box only in x and
+/// y, `targetFraction` then the fraction of the area the spheres' equators cover.
 std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly, double targetFraction, unsigned seed,
-                                         double density) {
+                                         double density, bool planar = false) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double meanVolume = M_PI / 6.0 * D * D * D * (1.0 + poly * poly); // E[(1+pU)^3] ~ 1 + p^2
-  const int n = int(std::round(targetFraction * size.x * size.y * size.z / meanVolume));
+  // With U uniform in (-1, 1): E[(1 + pU)^3] = 1 + p^2 (volume), E[(1 + pU)^2] = 1 + p^2 / 3 (area).
+  const double meanVolume = M_PI / 6.0 * D * D * D * (1.0 + poly * poly);
+  const double meanArea = M_PI / 4.0 * D * D * (1.0 + poly * poly / 3.0);
+  const int n = int(std::round(planar ? targetFraction * size.x * size.y / meanArea
+                                      : targetFraction * size.x * size.y * size.z / meanVolume));
   std::vector<SceneParticle> ps(n);
   std::vector<double> radius(n);
   for (int i = 0; i < n; ++i) {
     radius[i] = 0.5 * D * (1.0 + poly * (2.0 * u(rng) - 1.0));
-    ps[i].x = {u(rng) * size.x, u(rng) * size.y, u(rng) * size.z};
+    const double x = u(rng) * size.x, y = u(rng) * size.y, z = u(rng) * size.z;
+    ps[i].x = {x, y, planar ? 0.0 : z};
     ps[i].density = density;
   }
   const double tolerance = 2e-3 * D;
@@ -119,7 +124,7 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
       const double lo[3] = {ps[i].x.x - ri, ps[i].x.y - ri, ps[i].x.z - ri};
       const double hi[3] = {ps[i].x.x + ri - size.x, ps[i].x.y + ri - size.y, ps[i].x.z + ri - size.z};
       double *pc[3] = {&push[i].x, &push[i].y, &push[i].z};
-      for (int k = 0; k < 3; ++k) {
+      for (int k = 0; k < (planar ? 2 : 3); ++k) {
         if (lo[k] < 0.0) {
           *pc[k] -= lo[k];
           worst = std::max(worst, -lo[k]);
@@ -130,10 +135,10 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
         }
       }
     }
+    if (sweep >= growSweeps && worst < tolerance)
+      break; // within tolerance as it stands (a further push could overshoot it)
     for (int i = 0; i < n; ++i)
       ps[i].x += push[i];
-    if (sweep >= growSweeps && worst < tolerance)
-      break;
   }
   for (int i = 0; i < n; ++i)
     ps[i].radius = radius[i];
@@ -212,6 +217,27 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
     return std::find(plate.drivenEdges.begin(), plate.drivenEdges.end(), edge) != plate.drivenEdges.end();
   };
   const bool dxm = driven("x-"), dxp = driven("x+"), dym = driven("y-"), dyp = driven("y+");
+  if (plate.packing == "random") {
+    // One layer over the extent of the lattices' sheet (centres over [0, L] x [0, W], so its edges
+    // half a diameter beyond); an edge holds the particles whose rims lie within D/2 of its side.
+    const double edgeBand = 0.5 * D;
+    const Vec3 box{plate.length + D, plate.width + D, D};
+    for (auto p :
+         randomPacking(box, D, plate.polydispersity, kPlateRandomAreaFraction, unsigned(plate.seed), density, true)) {
+      const double x = p.x.x - p.radius, y = p.x.y - p.radius;                   // rim distances from x- and y-
+      const double xr = box.x - p.x.x - p.radius, yr = box.y - p.x.y - p.radius; // from x+ and y+
+      const bool onXm = x < edgeBand, onXp = xr < edgeBand, onYm = y < edgeBand, onYp = yr < edgeBand;
+      const bool edge = (xm && onXm) || (xp && onXp) || (ym && onYm) || (yp && onYp);
+      const bool drive = (dxm && onXm) || (dxp && onXp) || (dym && onYm) || (dyp && onYp);
+      p.x = o + Vec3{p.x.x - 0.5 * D, p.x.y - 0.5 * D, 0.0};
+      p.flag = edge ? kFixed : (drive ? kDriven : kFree);
+      if (!plate.drivenEdges.empty() && !edge)
+        p.v = vec(plate.driveVelocity);
+      scene.particles.push_back(p);
+    }
+    bondByGap(scene, first, plate.bondGapRatio * D);
+    return first;
+  }
   for (int l = 0; l < plate.layers; ++l)
     for (int r = 0; r < rows; ++r) {
       const double shift = (hex && (r % 2 == 1)) ? 0.5 * D : 0.0;
@@ -296,15 +322,43 @@ double floatingCentreDepth(double r, int layers, double D, double ratio) {
   return 0.5 * (lo + hi);
 }
 
+double floatingPlaneDepth(const std::vector<double> &radii, double ratio) {
+  double volume = 0.0, rMax = 0.0;
+  for (double r : radii) {
+    volume += 4.0 / 3.0 * M_PI * r * r * r;
+    rMax = std::max(rMax, r);
+  }
+  auto submerged = [&](double depth) {
+    double v = 0.0;
+    for (double r : radii)
+      v += submergedVolume(r, -depth);
+    return v;
+  };
+  double lo = -rMax, hi = rMax;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (submerged(mid) < ratio * volume ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 Scene buildScene(const CaseConfig &config) {
   Scene scene;
   if (config.plate.present) {
     PlateConfig plate = config.plate;
-    if (plate.floating) // the sheet starts at rest at its equilibrium draft
+    const double ratio = config.ice.density / config.water.density;
+    if (plate.floating && plate.packing != "random") // the sheet starts at rest at its equilibrium draft
       plate.origin[2] =
-          config.water.level - floatingCentreDepth(0.5 * config.ice.diameter, plate.layers, config.ice.diameter,
-                                                   config.ice.density / config.water.density);
-    addPlate(scene, plate, config.ice.diameter, config.ice.density);
+          config.water.level - floatingCentreDepth(0.5 * config.ice.diameter, plate.layers, config.ice.diameter, ratio);
+    const int first = addPlate(scene, plate, config.ice.diameter, config.ice.density);
+    if (plate.floating && plate.packing == "random") { // its centres in one plane, at its draft
+      std::vector<double> radii;
+      for (size_t i = first; i < scene.particles.size(); ++i)
+        radii.push_back(scene.particles[i].radius);
+      const double z = config.water.level - floatingPlaneDepth(radii, ratio);
+      for (size_t i = first; i < scene.particles.size(); ++i)
+        scene.particles[i].x.z = z;
+    }
   }
   if (config.beam.present) {
     scene.beamExtents = addBeam(scene, config.beam, config.ice.diameter, config.ice.density);

@@ -8,7 +8,11 @@ namespace icedem {
 /// \brief Adds a bonded plate of particles of diameter D: centres from `origin` over
 /// length x width, `layers` layers D apart; "hex" packs each layer as a triangular lattice
 /// (rows D sqrt(3)/2 apart, every other row shifted D/2), "cubic" as a square one. Every pair of
-/// particles whose centres are D apart (within 1e-6 D) is bonded. Returns the first index.
+/// particles whose centres are D apart (within 1e-6 D) is bonded. "random" (one layer): a dense
+/// random packing in the plane of the origin, over the lattice sheet's extent (length + D by
+/// width + D), radii (1 +- p) D/2, covering kPlateRandomAreaFraction of the area; pairs bonded
+/// whose surface gap is at most bond_gap_ratio x D; a fixed or driven edge holds the particles
+/// whose rims lie within D/2 of its side. Returns the first index.
 int addPlate(Scene &scene, const PlateConfig &plate, double diameter, double density);
 
 /// \brief Adds a bonded box-shaped sample (the bending beam) with its lower corner at the origin:
@@ -40,6 +44,10 @@ std::vector<std::pair<double, double>> structureProfile(const StructureConfig &s
 /// spheres (radius r, layers D apart) floating at rest: its submerged cap volume equals
 /// rho_i / rho_w of its volume (bisection).
 double floatingCentreDepth(double r, int layers, double D, double densityRatio);
+
+/// \brief Depth below the sea level of the common centre plane of one layer of spheres of the given
+/// radii floating at rest: their submerged caps displace rho_i / rho_w of their volume (bisection).
+double floatingPlaneDepth(const std::vector<double> &radii, double densityRatio);
 
 /// \brief The scene of a case: plate, spheres and walls.
 Scene buildScene(const CaseConfig &config);
