@@ -29,8 +29,10 @@ CaseConfig randomSheet(double length, double width) {
 } // namespace
 
 // Built geometry against its definition: every centre in the origin's plane; radii within
-// (1 +- 0.1) D/2; every rim inside [-D/2, L + D/2] x [-D/2, W + D/2]; the largest overlap below
-// the relaxation's 0.2% of D; the equators cover 0.80 of that area (the count is rounded from it,
+// (1 +- 0.1) D/2, less at most the relaxation's tolerance (0.2% of D: the radii of pairs still
+// overlapping shrink to touching); every rim inside [-D/2, L + D/2] x [-D/2, W + D/2]; no pair
+// overlapping (a broken bond's overlap would become a contact force far above a bond's strength
+// for stiff ice); the equators cover 0.80 of that area (the count is rounded from it,
 // so within one particle's area, 0.1% here); every bond's surface gap at most 0.1 D, and every
 // pair that close bonded (checked by brute force). A dense random disc packing has a mean
 // coordination of about 4 at gaps up to 0.1 D (the hex lattice 6): asserted above 3.5, so that a
@@ -49,7 +51,7 @@ TEST(RandomPlate, DenseNonOverlappingAndBondedByGap) {
   for (int i = 0; i < n; ++i) {
     const auto &p = s.particles[i];
     ASSERT_DOUBLE_EQ(p.x.z, -0.01);
-    ASSERT_GE(p.radius, 0.45 * D * (1 - 1e-12));
+    ASSERT_GE(p.radius, 0.45 * D - 2e-3 * D);
     ASSERT_LE(p.radius, 0.55 * D * (1 + 1e-12));
     const double x = p.x.x - 1.0, y = p.x.y - 2.0;
     EXPECT_GE(x - p.radius, -0.5 * D - 2e-3 * D);
@@ -76,7 +78,7 @@ TEST(RandomPlate, DenseNonOverlappingAndBondedByGap) {
   std::printf("random plate: %d particles, %zu bonds (coordination %.2f), area fraction %.4f, worst overlap %.2e D, "
               "%d on the fixed edge\n",
               n, s.bonds.size(), coordination, fraction, worst / D, fixedCount);
-  EXPECT_LT(worst, 2e-3 * D);
+  EXPECT_LE(worst, 0.0);
   EXPECT_NEAR(fraction, kPlateRandomAreaFraction, 1e-3);
   EXPECT_EQ(int(s.bonds.size()), bondsExpected);
   EXPECT_GT(coordination, 3.5);

@@ -79,8 +79,9 @@ namespace {
 /// Dense random packing of spheres in the box [0, size]: random centres, radii grown from 70% to
 /// full size while overlaps with neighbours and the box faces are relaxed (each overlapping pair
 /// pushed apart by half its overlap per sweep), then relaxed until the largest overlap is below
-/// 0.2% of the mean diameter. `planar`: every centre in the plane z = 0 and the box only in x and
-/// y, `targetFraction` then the fraction of the area the spheres' equators cover.
+/// 0.2% of the mean diameter; the radii of pairs still overlapping then shrink to touching. `planar`: every centre in
+/// the plane z = 0 and the box only in x and y, `targetFraction` then the fraction of the area the spheres' equators
+/// cover.
 std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly, double targetFraction, unsigned seed,
                                          double density, bool planar = false) {
   std::mt19937_64 rng(seed);
@@ -140,6 +141,26 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
     for (int i = 0; i < n; ++i)
       ps[i].x += push[i];
   }
+  // The overlaps left (below the tolerance) would turn into contact forces K_n x overlap once a
+  // bond between the pair breaks, far above a bond's strength for stiff ice (Bohai: 1.6e9 N/m x
+  // 0.4 mm = 640 kN against 7.2 kN), and set off a cascade of failures. So every pair still
+  // overlapping loses half its overlap from each radius; radii only shrink, so no pair fixed
+  // earlier overlaps again, and the packing ends free of overlaps (radii change by less than
+  // the tolerance).
+  SpatialHash hash(1.2 * D * (1.0 + poly));
+  for (int i = 0; i < n; ++i)
+    hash.insert(ps[i].x, i);
+  for (int i = 0; i < n; ++i)
+    hash.forNeighbours(ps[i].x, [&](int j) {
+      if (j <= i)
+        return;
+      const double overlap = radius[i] + radius[j] - norm(ps[i].x - ps[j].x);
+      if (overlap > 0.0) {
+        const double cut = 0.5 * overlap * (1.0 + 1e-9) + 1e-15 * D;
+        radius[i] -= cut;
+        radius[j] -= cut;
+      }
+    });
   for (int i = 0; i < n; ++i)
     ps[i].radius = radius[i];
   return ps;

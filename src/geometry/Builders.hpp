@@ -18,7 +18,8 @@ int addPlate(Scene &scene, const PlateConfig &plate, double diameter, double den
 /// \brief Adds a bonded box-shaped sample (the bending beam) with its lower corner at the origin:
 /// "cubic": round(size / D) particles per axis on a simple cubic lattice, face neighbours bonded,
 /// so the modelled section is a multiple of D; "random": a dense random packing of the nominal box
-/// (radii (1 +- p) D/2, grown and relaxed until overlaps are below 0.2% of D), pairs bonded whose
+/// (radii (1 +- p) D/2, grown and relaxed until overlaps are below 0.2% of D, then the radii of
+/// pairs still overlapping shrunk to touching), pairs bonded whose
 /// surface gap is at most bond_gap_ratio x D. Returns the modelled extents (x, y, z).
 Vec3 addBeam(Scene &scene, const BeamConfig &beam, double diameter, double density);
 
