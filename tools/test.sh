@@ -7,6 +7,10 @@ set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$repo/tools/build.sh"
 export OMP_PROC_BIND=${OMP_PROC_BIND:-false}
+# ctest -j runs the tests side by side, one host thread each unless told otherwise, so they do
+# not oversubscribe the cores (on 2 cores: 131 s with the default two threads each, 37-56 s
+# with one). Several threads are tested explicitly (Determinism.ThreadCountChangesNothing, --threads 2).
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 (cd "$repo/build" && ctest --output-on-failure --timeout 900 -j "$(nproc)" "$@")
 if [ "${ICEDEM_TEST_MPI:-1}" != 0 ]; then
   "$repo/tools/build.sh" --mpi
