@@ -85,7 +85,7 @@ TEST(RandomPlate, DenseNonOverlappingAndBondedByGap) {
   EXPECT_GE(fixedCount, int(0.8 * (W + D) / D));
 }
 
-// Floating: the sheet starts with its centres at floatingPlaneDepth, where its submerged caps
+// Floating: the sheet starts with its centres at floatingDepth, where its submerged caps
 // displace rho_i / rho_w of its volume (checked directly). Released there at rest, it stays: over
 // 0.1 s (a third of its heave period) its mean centre height moves less than 0.5% of D, where a
 // sheet placed 1 mm (3% of D) off its draft would move by up to twice that. (The dynamics of

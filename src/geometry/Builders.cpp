@@ -238,6 +238,16 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
     return std::find(plate.drivenEdges.begin(), plate.drivenEdges.end(), edge) != plate.drivenEdges.end();
   };
   const bool dxm = driven("x-"), dxp = driven("x+"), dym = driven("y-"), dyp = driven("y+");
+  // Adds a particle with the flag of the edges it lies on. A sheet with driven edges is dragged as
+  // a whole: it starts drifting at the boundary velocity (no start-up shock from its edges).
+  auto place = [&](SceneParticle p, bool onXm, bool onXp, bool onYm, bool onYp) {
+    const bool edge = (xm && onXm) || (xp && onXp) || (ym && onYm) || (yp && onYp);
+    const bool drive = (dxm && onXm) || (dxp && onXp) || (dym && onYm) || (dyp && onYp);
+    p.flag = edge ? kFixed : (drive ? kDriven : kFree);
+    if (!plate.drivenEdges.empty() && !edge)
+      p.v = vec(plate.driveVelocity);
+    scene.particles.push_back(p);
+  };
   if (plate.packing == "random") {
     // One layer over the extent of the lattices' sheet (centres over [0, L] x [0, W], so its edges
     // half a diameter beyond); an edge holds the particles whose rims lie within D/2 of its side.
@@ -247,14 +257,8 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
          randomPacking(box, D, plate.polydispersity, kPlateRandomAreaFraction, unsigned(plate.seed), density, true)) {
       const double x = p.x.x - p.radius, y = p.x.y - p.radius;                   // rim distances from x- and y-
       const double xr = box.x - p.x.x - p.radius, yr = box.y - p.x.y - p.radius; // from x+ and y+
-      const bool onXm = x < edgeBand, onXp = xr < edgeBand, onYm = y < edgeBand, onYp = yr < edgeBand;
-      const bool edge = (xm && onXm) || (xp && onXp) || (ym && onYm) || (yp && onYp);
-      const bool drive = (dxm && onXm) || (dxp && onXp) || (dym && onYm) || (dyp && onYp);
       p.x = o + Vec3{p.x.x - 0.5 * D, p.x.y - 0.5 * D, 0.0};
-      p.flag = edge ? kFixed : (drive ? kDriven : kFree);
-      if (!plate.drivenEdges.empty() && !edge)
-        p.v = vec(plate.driveVelocity);
-      scene.particles.push_back(p);
+      place(p, x < edgeBand, xr < edgeBand, y < edgeBand, yr < edgeBand);
     }
     bondByGap(scene, first, plate.bondGapRatio * D);
     return first;
@@ -268,14 +272,7 @@ int addPlate(Scene &scene, const PlateConfig &plate, double D, double density) {
         p.x = o + Vec3{shift + c * D, r * rowSpacing, l * D};
         p.radius = 0.5 * D;
         p.density = density;
-        const bool edge = (xm && c == 0) || (xp && c == nc - 1) || (ym && r == 0) || (yp && r == rows - 1);
-        const bool drive = (dxm && c == 0) || (dxp && c == nc - 1) || (dym && r == 0) || (dyp && r == rows - 1);
-        p.flag = edge ? kFixed : (drive ? kDriven : kFree);
-        // A sheet with driven edges is dragged as a whole: it starts drifting at the boundary
-        // velocity (no start-up shock from its edges).
-        if (!plate.drivenEdges.empty() && !edge)
-          p.v = vec(plate.driveVelocity);
-        scene.particles.push_back(p);
+        place(p, c == 0, c == nc - 1, r == 0, r == rows - 1);
       }
     }
   bondNeighbours(scene, first, D * (1.0 + 1e-6));
@@ -327,15 +324,20 @@ std::vector<std::pair<double, double>> structureProfile(const StructureConfig &s
   return p;
 }
 
-double floatingCentreDepth(double r, int layers, double D, double ratio) {
-  const double volume = 4.0 / 3.0 * M_PI * r * r * r * layers;
-  auto submerged = [&](double depth) { // depth of the lowest centre below the level
+double floatingDepth(const std::vector<std::pair<double, double>> &spheres, double ratio) {
+  double volume = 0.0, rMax = 0.0, top = 0.0;
+  for (const auto &[r, h] : spheres) {
+    volume += 4.0 / 3.0 * M_PI * r * r * r;
+    rMax = std::max(rMax, r);
+    top = std::max(top, h);
+  }
+  auto submerged = [&](double depth) { // depth of the lowest centres below the level
     double v = 0.0;
-    for (int l = 0; l < layers; ++l)
-      v += submergedVolume(r, l * D - depth);
+    for (const auto &[r, h] : spheres)
+      v += submergedVolume(r, h - depth);
     return v;
   };
-  double lo = -r, hi = (layers - 1) * D + r;
+  double lo = -rMax, hi = top + rMax;
   for (int it = 0; it < 200; ++it) {
     const double mid = 0.5 * (lo + hi);
     (submerged(mid) < ratio * volume ? lo : hi) = mid;
@@ -343,42 +345,33 @@ double floatingCentreDepth(double r, int layers, double D, double ratio) {
   return 0.5 * (lo + hi);
 }
 
-double floatingPlaneDepth(const std::vector<double> &radii, double ratio) {
-  double volume = 0.0, rMax = 0.0;
-  for (double r : radii) {
-    volume += 4.0 / 3.0 * M_PI * r * r * r;
-    rMax = std::max(rMax, r);
-  }
-  auto submerged = [&](double depth) {
-    double v = 0.0;
-    for (double r : radii)
-      v += submergedVolume(r, -depth);
-    return v;
-  };
-  double lo = -rMax, hi = rMax;
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (submerged(mid) < ratio * volume ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+double floatingCentreDepth(double r, int layers, double D, double ratio) {
+  std::vector<std::pair<double, double>> spheres;
+  for (int l = 0; l < layers; ++l)
+    spheres.push_back({r, l * D});
+  return floatingDepth(spheres, ratio);
 }
 
 Scene buildScene(const CaseConfig &config) {
   Scene scene;
   if (config.plate.present) {
     PlateConfig plate = config.plate;
-    const double ratio = config.ice.density / config.water.density;
-    if (plate.floating && plate.packing != "random") // the sheet starts at rest at its equilibrium draft
-      plate.origin[2] =
-          config.water.level - floatingCentreDepth(0.5 * config.ice.diameter, plate.layers, config.ice.diameter, ratio);
+    if (plate.floating)
+      plate.origin[2] = 0.0; // lowered to its draft below
     const int first = addPlate(scene, plate, config.ice.diameter, config.ice.density);
-    if (plate.floating && plate.packing == "random") { // its centres in one plane, at its draft
-      std::vector<double> radii;
+    if (plate.floating) { // the sheet starts at rest at its equilibrium draft
+      // The spheres that float it: each particle of a random plate; of a lattice one sphere per
+      // layer, since all of a layer's are alike.
+      std::vector<std::pair<double, double>> spheres;
+      if (plate.packing == "random")
+        for (size_t i = first; i < scene.particles.size(); ++i)
+          spheres.push_back({scene.particles[i].radius, 0.0});
+      else
+        for (int l = 0; l < plate.layers; ++l)
+          spheres.push_back({0.5 * config.ice.diameter, l * config.ice.diameter});
+      const double z = config.water.level - floatingDepth(spheres, config.ice.density / config.water.density);
       for (size_t i = first; i < scene.particles.size(); ++i)
-        radii.push_back(scene.particles[i].radius);
-      const double z = config.water.level - floatingPlaneDepth(radii, ratio);
-      for (size_t i = first; i < scene.particles.size(); ++i)
-        scene.particles[i].x.z = z;
+        scene.particles[i].x.z += z;
     }
   }
   if (config.beam.present) {

@@ -46,9 +46,10 @@ std::vector<std::pair<double, double>> structureProfile(const StructureConfig &s
 /// rho_i / rho_w of its volume (bisection).
 double floatingCentreDepth(double r, int layers, double D, double densityRatio);
 
-/// \brief Depth below the sea level of the common centre plane of one layer of spheres of the given
-/// radii floating at rest: their submerged caps displace rho_i / rho_w of their volume (bisection).
-double floatingPlaneDepth(const std::vector<double> &radii, double densityRatio);
+/// \brief Depth below the sea level of the lowest centres of spheres (radius, height of the centre
+/// above the lowest centres) floating at rest: their submerged caps displace rho_i / rho_w of
+/// their volume (bisection).
+double floatingDepth(const std::vector<std::pair<double, double>> &spheres, double densityRatio);
 
 /// \brief The scene of a case: plate, spheres and walls.
 Scene buildScene(const CaseConfig &config);
