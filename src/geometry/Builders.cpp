@@ -2,11 +2,14 @@
 
 #include "../physics/IceMaterial.hpp"
 
+#include <Kokkos_Core.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <sstream>
-#include <unordered_map>
+#include <limits>
+#include <stdexcept>
 
 namespace icedem {
 
@@ -16,30 +19,110 @@ Vec3 vec(const Array3 &a) { return {a[0], a[1], a[2]}; }
 
 namespace {
 
-/// Spatial hash of particle indices in cells of size `cell` (host-side builders only).
+/// Particle indices binned in cubic cells of size `cell` (host-side builders only): insert every
+/// point, build(), then query the 27 cells around a point (queries may run in parallel). A
+/// counting sort into a dense grid over the points' bounding box. Within a cell the
+/// indices come in reverse order of insertion, cells in z, y, x order: the order in which the
+/// earlier multimap hash visited them, so every builder gives its packing bit for bit as before.
 class SpatialHash {
 public:
   SpatialHash(double cell) : inv_(1.0 / cell) {}
-  void insert(const Vec3 &x, int i) { map_.emplace(key(x, 0, 0, 0), i); }
+  /// Empties the hash, keeping its memory for the next fill.
+  void clear() {
+    points_.clear();
+    built_ = false;
+  }
+  void insert(const Vec3 &x, int i) {
+    points_.push_back({x, i});
+    built_ = false;
+  }
   template <class F> void forNeighbours(const Vec3 &x, F &&f) const {
-    for (int dz = -1; dz <= 1; ++dz)
-      for (int dy = -1; dy <= 1; ++dy)
+    if (!built_)
+      throw std::logic_error("SpatialHash queried before build()");
+    if (points_.empty())
+      return;
+    const long long c[3] = {cellOf(x.x), cellOf(x.y), cellOf(x.z)};
+    for (int dz = -1; dz <= 1; ++dz) {
+      const long long iz = c[2] + dz - lo_[2];
+      if (iz < 0 || iz >= n_[2])
+        continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        const long long iy = c[1] + dy - lo_[1];
+        if (iy < 0 || iy >= n_[1])
+          continue;
         for (int dx = -1; dx <= 1; ++dx) {
-          auto range = map_.equal_range(key(x, dx, dy, dz));
-          for (auto it = range.first; it != range.second; ++it)
-            f(it->second);
+          const long long ix = c[0] + dx - lo_[0];
+          if (ix < 0 || ix >= n_[0])
+            continue;
+          const size_t cell = size_t((iz * n_[1] + iy) * n_[0] + ix);
+          for (size_t k = start_[cell]; k < start_[cell + 1]; ++k)
+            f(index_[k]);
         }
+      }
+    }
+  }
+
+  void build() {
+    built_ = true;
+    if (points_.empty())
+      return;
+    long long hi[3];
+    for (int k = 0; k < 3; ++k) {
+      lo_[k] = std::numeric_limits<long long>::max();
+      hi[k] = std::numeric_limits<long long>::min();
+    }
+    cells_.resize(points_.size());
+    std::vector<long long> &cells = cells_;
+    for (const Point &p : points_) {
+      const long long c[3] = {cellOf(p.x.x), cellOf(p.x.y), cellOf(p.x.z)};
+      for (int k = 0; k < 3; ++k) {
+        lo_[k] = std::min(lo_[k], c[k]);
+        hi[k] = std::max(hi[k], c[k]);
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+      n_[k] = hi[k] - lo_[k] + 1;
+    if (double(n_[0]) * double(n_[1]) * double(n_[2]) > 1e9)
+      throw std::runtime_error(
+          "builder cell grid of more than 1e9 cells: the points spread too far for their cell size");
+    start_.assign(size_t(n_[0] * n_[1] * n_[2]) + 1, 0);
+    for (size_t k = 0; k < points_.size(); ++k) {
+      const Point &p = points_[k];
+      cells[k] = ((cellOf(p.x.z) - lo_[2]) * n_[1] + (cellOf(p.x.y) - lo_[1])) * n_[0] + (cellOf(p.x.x) - lo_[0]);
+      ++start_[size_t(cells[k]) + 1];
+    }
+    for (size_t c = 1; c < start_.size(); ++c)
+      start_[c] += start_[c - 1];
+    index_.resize(points_.size());
+    fill_.assign(start_.begin(), start_.end() - 1);
+    std::vector<size_t> &fill = fill_;
+    for (size_t k = points_.size(); k-- > 0;) // the last inserted first within each cell
+      index_[fill[size_t(cells[k])]++] = points_[k].i;
   }
 
 private:
-  long long key(const Vec3 &x, int dx, int dy, int dz) const {
-    const long long ix = (long long)std::floor(x.x * inv_) + dx, iy = (long long)std::floor(x.y * inv_) + dy,
-                    iz = (long long)std::floor(x.z * inv_) + dz;
-    return ((ix & 0x1FFFFF) << 42) | ((iy & 0x1FFFFF) << 21) | (iz & 0x1FFFFF);
-  }
+  struct Point {
+    Vec3 x;
+    int i;
+  };
+  long long cellOf(double v) const { return (long long)std::floor(v * inv_); }
   double inv_;
-  std::unordered_multimap<long long, int> map_;
+  std::vector<Point> points_;
+  bool built_ = false;
+  long long lo_[3] = {0, 0, 0}, n_[3] = {0, 0, 0};
+  std::vector<size_t> start_, fill_;
+  std::vector<int> index_;
+  std::vector<long long> cells_;
 };
+
+/// Runs f(i) for i in [0, n) on the host threads of the Kokkos session (serially before it starts).
+template <class F> void hostFor(const char *label, int n, const F &f) {
+  if (Kokkos::is_initialized())
+    Kokkos::parallel_for(label, Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, n), f);
+  else
+    for (int i = 0; i < n; ++i)
+      f(i);
+}
 
 /// Bonds the pairs i < j of [first, end) for which `close(i, j)` holds, among hash neighbours.
 template <class Close> void bondPairs(Scene &scene, int first, double cell, Close &&close) {
@@ -47,6 +130,7 @@ template <class Close> void bondPairs(Scene &scene, int first, double cell, Clos
   SpatialHash hash(cell);
   for (int i = first; i < end; ++i)
     hash.insert(scene.particles[i].x, i);
+  hash.build();
   for (int i = first; i < end; ++i)
     hash.forNeighbours(scene.particles[i].x, [&](int j) {
       if (j > i && close(i, j))
@@ -102,29 +186,37 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
   const double tolerance = 2e-3 * D;
   const int growSweeps = 400, maxSweeps = 6000;
   std::vector<Vec3> push(n);
+  std::vector<double> worstOf(n);
+  SpatialHash hash(1.2 * D * (1.0 + poly));
   for (int sweep = 0; sweep < maxSweeps; ++sweep) {
     const double scale = sweep < growSweeps ? 0.7 + 0.3 * double(sweep) / growSweeps : 1.0;
-    SpatialHash hash(1.2 * D * (1.0 + poly));
+    hash.clear();
     for (int i = 0; i < n; ++i)
       hash.insert(ps[i].x, i);
-    std::fill(push.begin(), push.end(), Vec3{});
-    double worst = 0.0;
-    for (int i = 0; i < n; ++i) {
+    hash.build();
+    // Each particle's push depends only on the positions before the sweep, so the particles are
+    // independent (and the result is the same on any number of threads).
+    hostFor("icedem::random_packing_sweep", n, [&](int i) {
+      Vec3 pi{};
+      double worst = 0.0;
       const double ri = scale * radius[i];
       hash.forNeighbours(ps[i].x, [&](int j) {
         if (j == i)
           return;
         const Vec3 d = ps[i].x - ps[j].x;
-        const double dist = norm(d), overlap = ri + scale * radius[j] - dist;
+        const double reach = ri + scale * radius[j], d2 = dot(d, d);
+        if (d2 > reach * reach * (1.0 + 1e-12)) // clearly apart: spare the square root
+          return;
+        const double dist = std::sqrt(d2), overlap = reach - dist;
         if (overlap <= 0.0 || dist <= 0.0)
           return;
         worst = std::max(worst, overlap);
-        push[i] += (0.5 * overlap / dist) * d;
+        pi += (0.5 * overlap / dist) * d;
       });
       // Box faces: the sphere stays inside.
       const double lo[3] = {ps[i].x.x - ri, ps[i].x.y - ri, ps[i].x.z - ri};
       const double hi[3] = {ps[i].x.x + ri - size.x, ps[i].x.y + ri - size.y, ps[i].x.z + ri - size.z};
-      double *pc[3] = {&push[i].x, &push[i].y, &push[i].z};
+      double *pc[3] = {&pi.x, &pi.y, &pi.z};
       for (int k = 0; k < (planar ? 2 : 3); ++k) {
         if (lo[k] < 0.0) {
           *pc[k] -= lo[k];
@@ -135,7 +227,10 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
           worst = std::max(worst, hi[k]);
         }
       }
-    }
+      push[i] = pi;
+      worstOf[i] = worst;
+    });
+    const double worst = *std::max_element(worstOf.begin(), worstOf.end());
     if (sweep >= growSweeps && worst < tolerance)
       break; // within tolerance as it stands (a further push could overshoot it)
     for (int i = 0; i < n; ++i)
@@ -147,9 +242,10 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
   // overlapping loses half its overlap from each radius; radii only shrink, so no pair fixed
   // earlier overlaps again, and the packing ends free of overlaps (radii change by less than
   // the tolerance).
-  SpatialHash hash(1.2 * D * (1.0 + poly));
+  hash.clear();
   for (int i = 0; i < n; ++i)
     hash.insert(ps[i].x, i);
+  hash.build();
   for (int i = 0; i < n; ++i)
     hash.forNeighbours(ps[i].x, [&](int j) {
       if (j <= i)
