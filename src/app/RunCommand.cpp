@@ -205,6 +205,9 @@ struct CaseRun {
 } // namespace
 
 int runMain(const RunOptions &options, const char *argv0) {
+  // --wall-limit counts from here: the set-up (a random packing, reading a checkpoint) uses the
+  // job slot's time too.
+  const auto processStart = std::chrono::steady_clock::now();
   // Everything about the input is checked before anything is written.
   std::vector<std::unique_ptr<CaseRun>> cases;
   const bool restart = !options.restartDir.empty();
@@ -615,9 +618,14 @@ int runMain(const RunOptions &options, const char *argv0) {
     while (sim.steps() < runSteps && !stop && !allDoneAtStart) {
       // Stop, checkpoint and progress line: decided on every rank alike (one reduction of three
       // numbers per step on several ranks, none on one).
-      double control[3] = {gStopRequested || (options.wallLimit > 0 && wallSeconds() >= options.wallLimit) ? 1.0 : 0.0,
-                           checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0,
-                           progress.due(wallSeconds()) ? 1.0 : 0.0};
+      double control[3] = {
+          gStopRequested || (options.wallLimit > 0 &&
+                             std::chrono::duration<double>(std::chrono::steady_clock::now() - processStart).count() >=
+                                 options.wallLimit)
+              ? 1.0
+              : 0.0,
+          checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0,
+          progress.due(wallSeconds()) ? 1.0 : 0.0};
       comm.sumAndMax(control, 0, 3);
       if (control[0] > 0.0) {
         interrupted = stop = true;

@@ -19,8 +19,10 @@ int main(int argc, char **argv) {
                                         "continue the run in this folder from its checkpoint.h5 (--set run.* may "
                                         "change, e.g. run.end_time)");
   casesOpt->excludes(restartOpt);
-  runCmd->add_option("--wall-limit", run.wallLimit,
-                     "seconds of wall time after which the run writes its checkpoint and stops (exit 4)");
+  runCmd->add_option(
+      "--wall-limit", run.wallLimit,
+      "seconds of wall time, counted from the start of the command (set-up included), after which the run "
+      "writes its checkpoint and stops (exit 4)");
   runCmd->add_option("-o,--output", run.outDir, "output folder (default: runs/<case name>)");
   runCmd->add_option("--set", run.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)
