@@ -22,14 +22,29 @@ name=$(basename "$run") parent=$(cd "$(dirname "$run")" && pwd)
 if [ -n "$pack" ] && [ ! -d "$run" ] && ls "$pack/$name".*.tgz >/dev/null 2>&1; then
   for f in "$pack/$name".*.tgz; do tar xzf "$f" -C "$parent"; done
 fi
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+last=""
 while true; do
-  rc=0
   if [ -f "$run/checkpoint.h5" ]; then
-    "$icedem" run --restart "$run" --wall-limit "$seg" || rc=$?
+    set +e
+    "$icedem" run --restart "$run" --wall-limit "$seg" 2>&1 | tee "$log"
+    rc=${PIPESTATUS[0]}
+    set -e
   else
     [ $# -gt 0 ] || { echo "segments.sh: $run has no checkpoint and no case was given" >&2; exit 2; }
-    "$icedem" run "$@" -o "$run" --wall-limit "$seg" || rc=$?
+    set +e
+    "$icedem" run "$@" -o "$run" --wall-limit "$seg" 2>&1 | tee "$log"
+    rc=${PIPESTATUS[0]}
+    set -e
   fi
+  # The wall limit counts the set-up too: a segment shorter than the set-up makes no progress.
+  step=$(sed -n 's/.*interrupted at step \([0-9]*\).*/\1/p' "$log" | tail -1)
+  if [ $rc -eq 4 ] && [ -n "$step" ] && [ "$step" = "$last" ]; then
+    echo "segments.sh: two segments in a row stopped at step $step: $seg s is shorter than the set-up" >&2
+    exit 4
+  fi
+  last=$step
   if [ -n "$pack" ]; then
     (cd "$parent" && tar czf "$pack/$name.top.tmp" --exclude="$name/*/*" "$name" && mv "$pack/$name.top.tmp" "$pack/$name.top.tgz"
      for d in "$name"/*/; do [ -d "$d" ] || continue; c=$(basename "$d")
