@@ -30,6 +30,11 @@ inline void computeBondForces(const ParticleState &ps, const BondState &bs, cons
   Kokkos::parallel_for(
       "icedem::bonds", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         Vec3 f, t;
+        if (ps.flags(i) == kFrozen) { // a finished batch case: its bonds stay as they ended
+          store3(ps.f, i, f);
+          store3(ps.t, i, t);
+          return;
+        }
         const int idI = ps.id(i);
         for (int s = 0; s < cap; ++s) {
           const int j = bs.partner(i, s);

@@ -83,6 +83,8 @@ struct ClosingKernel {
   KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return llround(f / kForceQuantum); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     const int flag = ps.flags(i);
+    if (flag == kFrozen)
+      return; // no forces, no motion: nothing to add to the sums or to the displacement test
     const Vec3 x = load3(ps.x, i);
     Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
     Vec3 f = load3(ps.f, i), t = load3(ps.t, i);

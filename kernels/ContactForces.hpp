@@ -43,6 +43,8 @@ inline void computeContactForces(const ParticleState &ps, const BondState &bs, c
   const int cap = cs.capacity;
   Kokkos::parallel_for(
       "icedem::contacts", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
+        if (ps.flags(i) == kFrozen)
+          return;
         Vec3 f, t;
         const int count = cs.count(i) < cap ? cs.count(i) : cap;
         const int idI = ps.id(i);

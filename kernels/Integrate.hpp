@@ -12,7 +12,7 @@ inline void integrateDrift(const ParticleState &ps, double dt, const Vec3 &gravi
   Kokkos::parallel_for(
       "icedem::integrate_drift", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
         const int flag = ps.flags(i);
-        if (flag == kFixed)
+        if (flag == kFixed || flag == kFrozen)
           return;
         if (flag == kDriven) {
           store3(ps.v, i, driveVelocity);
@@ -23,6 +23,17 @@ inline void integrateDrift(const ParticleState &ps, double dt, const Vec3 &gravi
           store3(ps.w, i, load3(ps.w, i) + (0.5 * dt * invI) * load3(ps.t, i));
         }
         store3(ps.x, i, load3(ps.x, i) + dt * load3(ps.v, i));
+      });
+}
+
+/// \brief Freezes the particles with id in [idBegin, idEnd) (kernel "icedem::freeze"): a batch
+/// case that has finished costs the kernels no more work and stays as it ended.
+inline void freezeParticles(const ParticleState &ps, int idBegin, int idEnd) {
+  Kokkos::parallel_for(
+      "icedem::freeze", RangePolicy(0, ps.n), KOKKOS_LAMBDA(const int i) {
+        const int id = ps.id(i);
+        if (id >= idBegin && id < idEnd)
+          ps.flags(i) = kFrozen;
       });
 }
 

@@ -20,6 +20,7 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
   auto x = ps.x;
   auto radius = ps.radius;
   auto id = ps.id;
+  auto flags = ps.flags;
   auto order = cl.order;
   auto cellStart = cl.cellStart;
   auto cellEnd = cl.cellEnd;
@@ -29,6 +30,10 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
   Kokkos::parallel_reduce(
       "icedem::contact_candidates", RangePolicy(0, ps.nOwned),
       KOKKOS_LAMBDA(const int i, int &localMax) {
+        if (flags(i) == kFrozen) { // a finished batch case: no contacts to look for
+          c.count(i) = 0;
+          return;
+        }
         const double xi = x(i, 0), yi = x(i, 1), zi = x(i, 2), ri = radius(i);
         const int cx = g.coord(xi, g.ox, g.nx), cy = g.coord(yi, g.oy, g.ny), cz = g.coord(zi, g.oz, g.nz);
         const int prevCount = p.count(i) < prevCap ? p.count(i) : prevCap;

@@ -10,6 +10,7 @@ enum ParticleFlag : int {
   kFree = 0,   ///< integrated from its forces
   kFixed = 1,  ///< never moves
   kDriven = 2, ///< moves at the prescribed boundary velocity
+  kFrozen = 3, ///< a batch case that has finished: no forces, no contacts, never moves again
 };
 
 using Vec3View = Kokkos::View<double *[3], MemSpace>;

@@ -1,9 +1,12 @@
 // Short regression run of the HSVA cone case (a reduced sheet): the ice load on the cone is
 // bounded, non-zero and points along +x (the cone is towed along -x into the ice).
 #include "CliRun.hpp"
+#include "src/io/Checkpoint.hpp"
 
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <regex>
 
 namespace fs = std::filesystem;
 using namespace icedem::test;
@@ -70,5 +73,74 @@ TEST(Batch, EachCaseAsInItsOwnRun) {
   EXPECT_NE(jsonNumber(other, "F0_N"), jsonNumber(single, "F0_N")); // its own speed
   EXPECT_TRUE(fs::exists(out / "batch" / "cone_v100" / "loads.h5"));
   EXPECT_TRUE(fs::exists(out / "batch" / "cone_v100" / "snapshots.xdmf"));
+  fs::remove_all(out);
+}
+
+// A batch case that finishes first is frozen: from its last step on, its particles neither move
+// nor feel forces (the kernels skip them), and the case still running is unchanged by it.
+// Case b (0.1 m/s) ends at 0.03 s, case a (0.38 m/s) at 0.06 s. Frozen means: b's particles at
+// the end of the batch are, bit for bit, where they are when a batch of both ends at 0.03 s.
+TEST(Batch, FinishedCaseIsFrozenAndTheOthersGoOn) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_freeze_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  auto caseWithEnd = [&](const std::string &source, const std::string &name, const std::string &end) {
+    const std::string text = std::regex_replace(readFile(sourceDir() + "/cases/hsva/" + source),
+                                                std::regex("end_time = [0-9.]+"), "end_time = " + end);
+    const fs::path path = out / (name + ".toml");
+    std::ofstream(path) << text;
+    return path.string();
+  };
+  const std::string shrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.922,0.4,0.0]";
+  const std::string a = caseWithEnd("cone_v380.toml", "a", "0.06"), b = caseWithEnd("cone_v100.toml", "b", "0.03");
+  const std::string aShort = caseWithEnd("cone_v380.toml", "a_short", "0.03");
+  ASSERT_TRUE(runQuiet(a + shrink, out / "a_alone"));
+  ASSERT_TRUE(runQuiet(a + " " + b + shrink, out / "batch"));
+  ASSERT_TRUE(runQuiet(aShort + " " + b + shrink, out / "both_end"));
+
+  // The case still running gives the statistics of its own run.
+  const std::string alone = readFile(out / "a_alone" / "summary.json");
+  const std::string batched = readFile(out / "batch" / "a" / "summary.json");
+  for (const char *key : {"F0_N", "mean_N", "std_N", "F0_N_z", "bonds_intact", "steps"}) {
+    const double x = jsonNumber(alone, key), y = jsonNumber(batched, key);
+    EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << key;
+  }
+  // The finished case stopped at its own end.
+  const std::string bSummary = readFile(out / "batch" / "b" / "summary.json");
+  EXPECT_EQ(jsonNumber(bSummary, "steps"), jsonNumber(readFile(out / "both_end" / "b" / "summary.json"), "steps"));
+  EXPECT_LT(jsonNumber(bSummary, "steps"), jsonNumber(batched, "steps"));
+
+  // Its particles (ids from the first case's count on) have not moved since, nor spun, nor lost
+  // a bond; and they are flagged frozen.
+  const auto late = icedem::readCheckpoint((out / "batch" / "checkpoint.h5").string());
+  const auto early = icedem::readCheckpoint((out / "both_end" / "checkpoint.h5").string());
+  const long long firstB = (long long)jsonNumber(batched, "particles");
+  auto rows = [&](const icedem::CheckpointData &c) {
+    std::map<long long, size_t> r;
+    const auto &id = c.i("engine/id");
+    for (size_t k = 0; k < id.size(); ++k)
+      r[id[k]] = k;
+    return r;
+  };
+  const auto rl = rows(late), re = rows(early);
+  ASSERT_EQ(rl.size(), re.size());
+  const size_t bondCap = late.b("engine/bond_intact").size() / rl.size();
+  int compared = 0;
+  for (const auto &[id, kl] : rl) {
+    if (id < firstB)
+      continue;
+    const size_t ke = re.at(id);
+    for (const char *name : {"engine/x", "engine/v", "engine/w"})
+      for (int d = 0; d < 3; ++d)
+        ASSERT_EQ(late.d(name)[3 * kl + d], early.d(name)[3 * ke + d]) << name << " of particle " << id;
+    for (size_t s = 0; s < bondCap; ++s)
+      ASSERT_EQ(late.b("engine/bond_intact")[bondCap * kl + s], early.b("engine/bond_intact")[bondCap * ke + s]);
+    EXPECT_EQ(late.i("engine/flags")[kl], 3) << "particle " << id << " not frozen";
+    ++compared;
+  }
+  EXPECT_EQ(compared, (long long)jsonNumber(bSummary, "particles"));
+  std::printf(
+      "freeze: %d particles of the finished case unmoved over %g steps; the running case as alone (F0 %.3f N)\n",
+      compared, jsonNumber(batched, "steps") - jsonNumber(bSummary, "steps"), jsonNumber(batched, "F0_N"));
   fs::remove_all(out);
 }

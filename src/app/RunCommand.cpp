@@ -469,6 +469,8 @@ int runMain(const RunOptions &options, const char *argv0) {
           c.wallForceSteps = checkpoint.integer(key + "wall_force_steps");
           c.stepsDone = checkpoint.integer(key + "steps_done");
           c.done = c.stepsDone >= c.totalSteps || (c.config.bending.present && c.bendingTest->failed());
+          if (c.done && batch)
+            sim.freeze(c.firstParticle, c.idEnd()); // (a checkpoint of an earlier version holds it unfrozen)
         }
       } catch (const std::runtime_error &e) {
         std::cerr << "icedem: error: " << (root / "checkpoint.h5").string() << ": " << e.what() << "\n";
@@ -615,6 +617,18 @@ int runMain(const RunOptions &options, const char *argv0) {
     bool allDoneAtStart = true;
     for (auto &c : cases)
       allDoneAtStart = allDoneAtStart && c->done;
+    // Particle-steps of this process, counting only the cases still running (a batch freezes
+    // those that have finished, so their particles cost nothing).
+    auto activeParticles = [&] {
+      if (!batch)
+        return double(sim.particleCount());
+      double n = 0.0;
+      for (auto &c : cases)
+        if (!c->done)
+          n += double(c->nParticles);
+      return n;
+    };
+    double particleSteps = 0.0, active = activeParticles();
     while (sim.steps() < runSteps && !stop && !allDoneAtStart) {
       // Stop, checkpoint and progress line: decided on every rank alike (one reduction of three
       // numbers per step on several ranks, none on one).
@@ -636,6 +650,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         lastCheckpoint = wallSeconds();
       }
       sim.step();
+      particleSteps += active;
       std::vector<CaseRun *> snapshotsDue;
       bool allDone = true;
       for (auto &cp : cases) {
@@ -671,6 +686,10 @@ int runMain(const RunOptions &options, const char *argv0) {
           snapshotsDue.push_back(&c);
         if (sim.steps() >= c.totalSteps)
           c.done = true;
+        if (c.done && batch) {
+          sim.freeze(c.firstParticle, c.idEnd()); // the other cases go on without its work
+          active = activeParticles();
+        }
         allDone = allDone && c.done;
       }
       snapshot(snapshotsDue);
@@ -681,8 +700,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         const long long bonds = sim.intactBonds();
         if (writer)
           progress.print(wall, sim.time(), double(runSteps) * params.dt, firstStep, sim.steps(), runSteps,
-                         double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-9), bonds,
-                         sim.bondCountInitial());
+                         particleSteps / std::max(wall, 1e-9), bonds, sim.bondCountInitial());
       }
     }
     Kokkos::fence();
@@ -697,7 +715,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     JsonObject kernels;
     for (const auto &[label, seconds] : sim.timers().seconds())
       kernels.add(label, seconds);
-    const double runRate = double(sim.particleCount()) * double(sim.steps() - firstStep) / std::max(wall, 1e-12);
+    const double runRate = particleSteps / std::max(wall, 1e-12);
     // Memory: the simulation's own arrays per particle (every rank's share, ghosts included), and
     // on a GPU what the device has in use, the CUDA context included (-1 where unknown).
     const double stateBytesPerParticle = comm.sum(double(sim.stateBytes())) / double(sim.particleCount());

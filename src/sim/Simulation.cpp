@@ -231,6 +231,8 @@ void Simulation::computeForces(double atTime, bool kick) {
   nextDisplacement2_ = bitsDouble(packed[3 * nWalls_]);
 }
 
+void Simulation::freeze(int idBegin, int idEnd) { freezeParticles(particles_, idBegin, idEnd); }
+
 void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) {
   externalMotion_.at(k) = true;
   motion_.offset[k] = offset;

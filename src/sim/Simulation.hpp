@@ -85,6 +85,9 @@ public:
   /// Moves wall k from now on as given (offset from its reference point, velocity): a structure
   /// whose motion the host integrates. Other walls move at their constant velocity.
   void setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity);
+  /// Freezes the particles with id in [idBegin, idEnd) for the rest of the run (a batch case
+  /// that has finished): no forces, contacts or motion, so the kernels skip them.
+  void freeze(int idBegin, int idEnd);
   /// Force on each wall from the particles at the last step (3 per wall).
   const std::vector<double> &wallForces() const { return wallForce_; }
   /// Energies, momenta and the fastest particle of the whole run (reduced over the ranks).
