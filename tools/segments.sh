@@ -3,19 +3,22 @@
 # with a checkpoint and the next continuing from it, so that a long run fits jobs with a wall-time
 # limit, and survives the loss of a node up to its last segment. With --pack DIR, every segment
 # also leaves the run folder packed in DIR (one archive for the top folder, one per case), and a
-# run folder missing at the start is unpacked from there.
-#   tools/segments.sh [--pack DIR] [--icedem BINARY] RUN_DIR SEG [case.toml ...]
+# run folder missing at the start is unpacked from there. --light leaves checkpoint.h5 and
+# snapshots.h5 out of the packs (for runs too large to carry: the results come back, but only the
+# node holding the run folder can continue it).
+#   tools/segments.sh [--pack DIR] [--light] [--icedem BINARY] RUN_DIR SEG [case.toml ...]
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-icedem=$repo/build/icedem pack=""
+icedem=$repo/build/icedem pack="" light=()
 while [ $# -gt 0 ]; do
   case $1 in
   --pack) pack=$(cd "$2" && pwd); shift 2 ;;
+  --light) light=(--exclude=checkpoint.h5 --exclude=snapshots.h5); shift ;;
   --icedem) icedem=$2; shift 2 ;;
   *) break ;;
   esac
 done
-[ $# -ge 2 ] || { sed -n 2,8p "$0"; exit 2; }
+[ $# -ge 2 ] || { sed -n 2,9p "$0"; exit 2; }
 run=$1 seg=$2; shift 2
 mkdir -p "$(dirname "$run")"
 name=$(basename "$run") parent=$(cd "$(dirname "$run")" && pwd)
@@ -46,9 +49,9 @@ while true; do
   fi
   last=$step
   if [ -n "$pack" ]; then
-    (cd "$parent" && tar czf "$pack/$name.top.tmp" --exclude="$name/*/*" "$name" && mv "$pack/$name.top.tmp" "$pack/$name.top.tgz"
+    (cd "$parent" && tar czf "$pack/$name.top.tmp" "${light[@]}" --exclude="$name/*/*" "$name" && mv "$pack/$name.top.tmp" "$pack/$name.top.tgz"
      for d in "$name"/*/; do [ -d "$d" ] || continue; c=$(basename "$d")
-       tar czf "$pack/$name.$c.tmp" "$name/$c" && mv "$pack/$name.$c.tmp" "$pack/$name.$c.tgz"; done)
+       tar czf "$pack/$name.$c.tmp" "${light[@]}" "$name/$c" && mv "$pack/$name.$c.tmp" "$pack/$name.$c.tgz"; done)
   fi
   echo "segments.sh: segment ended with status $rc at $(date +%T)" >&2
   [ $rc -eq 4 ] || exit $rc # 4: stopped at the wall-time limit with a checkpoint; 0: finished

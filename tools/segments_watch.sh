@@ -4,16 +4,18 @@
 # copies each pack it writes into COPY_TO as soon as it is newer there, so that a call that is cut
 # still hands back the last finished segment. Returns when WAIT is over or the run has ended (its
 # exit status then in PACK/NAME.status, its output in PACK/NAME.log).
-#   tools/segments_watch.sh WAIT PACK COPY_TO [--icedem BINARY] RUN_DIR SEG [case.toml ...]
+#   tools/segments_watch.sh WAIT PACK COPY_TO [--light] [--icedem BINARY] RUN_DIR SEG [case.toml ...]
+# (--light: see segments.sh; the packs then hold the results but no checkpoint or snapshots)
 # Call it again with the same arguments to keep watching.
 set -uo pipefail
-[ $# -ge 5 ] || { sed -n 2,8p "$0"; exit 2; }
+[ $# -ge 5 ] || { sed -n 2,9p "$0"; exit 2; }
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 wait=$1
 mkdir -p "$2" "$3"
 pack=$(cd "$2" && pwd) copyTo=$(cd "$3" && pwd)
 shift 3
 args=("$@")
+[ "$1" = --light ] && shift
 [ "$1" = --icedem ] && shift 2
 name=$(basename "$1")
 status=$pack/$name.status pidFile=$pack/$name.pid
