@@ -15,8 +15,7 @@ mkdir -p "$2" "$3"
 pack=$(cd "$2" && pwd) copyTo=$(cd "$3" && pwd)
 shift 3
 args=("$@")
-[ "$1" = --light ] && shift
-[ "$1" = --icedem ] && shift 2
+while [ "$1" = --light ] || [ "$1" = --icedem ]; do [ "$1" = --light ] && shift || shift 2; done
 name=$(basename "$1")
 status=$pack/$name.status pidFile=$pack/$name.pid
 running() { [ -f "$pidFile" ] && kill -0 "$(cat "$pidFile")" 2>/dev/null; }

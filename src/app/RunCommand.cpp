@@ -606,7 +606,10 @@ int runMain(const RunOptions &options, const char *argv0) {
 
     Progress progress(cases[0]->config.run.progressInterval, options.quiet || !writer);
     const auto start = std::chrono::steady_clock::now();
-    auto wallSeconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    auto secondsSince = [](std::chrono::steady_clock::time_point t0) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    };
+    auto wallSeconds = [&] { return secondsSince(start); };
     if (!restart)
       for (auto &c : cases)
         record(*c, sim.diagnostics(c->firstParticle, c->idEnd()));
@@ -620,8 +623,6 @@ int runMain(const RunOptions &options, const char *argv0) {
     // Particle-steps of this process, counting only the cases still running (a batch freezes
     // those that have finished, so their particles cost nothing).
     auto activeParticles = [&] {
-      if (!batch)
-        return double(sim.particleCount());
       double n = 0.0;
       for (auto &c : cases)
         if (!c->done)
@@ -633,11 +634,7 @@ int runMain(const RunOptions &options, const char *argv0) {
       // Stop, checkpoint and progress line: decided on every rank alike (one reduction of three
       // numbers per step on several ranks, none on one).
       double control[3] = {
-          gStopRequested || (options.wallLimit > 0 &&
-                             std::chrono::duration<double>(std::chrono::steady_clock::now() - processStart).count() >=
-                                 options.wallLimit)
-              ? 1.0
-              : 0.0,
+          gStopRequested || (options.wallLimit > 0 && secondsSince(processStart) >= options.wallLimit) ? 1.0 : 0.0,
           checkpointEvery > 0 && wallSeconds() - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0,
           progress.due(wallSeconds()) ? 1.0 : 0.0};
       comm.sumAndMax(control, 0, 3);

@@ -72,7 +72,6 @@ public:
       hi[k] = std::numeric_limits<long long>::min();
     }
     cells_.resize(points_.size());
-    std::vector<long long> &cells = cells_;
     for (const Point &p : points_) {
       const long long c[3] = {cellOf(p.x.x), cellOf(p.x.y), cellOf(p.x.z)};
       for (int k = 0; k < 3; ++k) {
@@ -88,16 +87,15 @@ public:
     start_.assign(size_t(n_[0] * n_[1] * n_[2]) + 1, 0);
     for (size_t k = 0; k < points_.size(); ++k) {
       const Point &p = points_[k];
-      cells[k] = ((cellOf(p.x.z) - lo_[2]) * n_[1] + (cellOf(p.x.y) - lo_[1])) * n_[0] + (cellOf(p.x.x) - lo_[0]);
-      ++start_[size_t(cells[k]) + 1];
+      cells_[k] = ((cellOf(p.x.z) - lo_[2]) * n_[1] + (cellOf(p.x.y) - lo_[1])) * n_[0] + (cellOf(p.x.x) - lo_[0]);
+      ++start_[size_t(cells_[k]) + 1];
     }
     for (size_t c = 1; c < start_.size(); ++c)
       start_[c] += start_[c - 1];
     index_.resize(points_.size());
     fill_.assign(start_.begin(), start_.end() - 1);
-    std::vector<size_t> &fill = fill_;
     for (size_t k = points_.size(); k-- > 0;) // the last inserted first within each cell
-      index_[fill[size_t(cells[k])]++] = points_[k].i;
+      index_[fill_[size_t(cells_[k])]++] = points_[k].i;
   }
 
 private:
@@ -114,15 +112,6 @@ private:
   std::vector<int> index_;
   std::vector<long long> cells_;
 };
-
-/// Runs f(i) for i in [0, n) on the host threads of the Kokkos session (serially before it starts).
-template <class F> void hostFor(const char *label, int n, const F &f) {
-  if (Kokkos::is_initialized())
-    Kokkos::parallel_for(label, Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, n), f);
-  else
-    for (int i = 0; i < n; ++i)
-      f(i);
-}
 
 /// Bonds the pairs i < j of [first, end) for which `close(i, j)` holds, among hash neighbours.
 template <class Close> void bondPairs(Scene &scene, int first, double cell, Close &&close) {
@@ -196,40 +185,41 @@ std::vector<SceneParticle> randomPacking(const Vec3 &size, double D, double poly
     hash.build();
     // Each particle's push depends only on the positions before the sweep, so the particles are
     // independent (and the result is the same on any number of threads).
-    hostFor("icedem::random_packing_sweep", n, [&](int i) {
-      Vec3 pi{};
-      double worst = 0.0;
-      const double ri = scale * radius[i];
-      hash.forNeighbours(ps[i].x, [&](int j) {
-        if (j == i)
-          return;
-        const Vec3 d = ps[i].x - ps[j].x;
-        const double reach = ri + scale * radius[j], d2 = dot(d, d);
-        if (d2 > reach * reach * (1.0 + 1e-12)) // clearly apart: spare the square root
-          return;
-        const double dist = std::sqrt(d2), overlap = reach - dist;
-        if (overlap <= 0.0 || dist <= 0.0)
-          return;
-        worst = std::max(worst, overlap);
-        pi += (0.5 * overlap / dist) * d;
-      });
-      // Box faces: the sphere stays inside.
-      const double lo[3] = {ps[i].x.x - ri, ps[i].x.y - ri, ps[i].x.z - ri};
-      const double hi[3] = {ps[i].x.x + ri - size.x, ps[i].x.y + ri - size.y, ps[i].x.z + ri - size.z};
-      double *pc[3] = {&pi.x, &pi.y, &pi.z};
-      for (int k = 0; k < (planar ? 2 : 3); ++k) {
-        if (lo[k] < 0.0) {
-          *pc[k] -= lo[k];
-          worst = std::max(worst, -lo[k]);
-        }
-        if (hi[k] > 0.0) {
-          *pc[k] -= hi[k];
-          worst = std::max(worst, hi[k]);
-        }
-      }
-      push[i] = pi;
-      worstOf[i] = worst;
-    });
+    Kokkos::parallel_for(
+        "icedem::random_packing_sweep", Kokkos::RangePolicy<Kokkos::DefaultHostExecutionSpace>(0, n), [&](int i) {
+          Vec3 pi{};
+          double worst = 0.0;
+          const double ri = scale * radius[i];
+          hash.forNeighbours(ps[i].x, [&](int j) {
+            if (j == i)
+              return;
+            const Vec3 d = ps[i].x - ps[j].x;
+            const double reach = ri + scale * radius[j], d2 = dot(d, d);
+            if (d2 > reach * reach * (1.0 + 1e-12)) // clearly apart: spare the square root
+              return;
+            const double dist = std::sqrt(d2), overlap = reach - dist;
+            if (overlap <= 0.0 || dist <= 0.0)
+              return;
+            worst = std::max(worst, overlap);
+            pi += (0.5 * overlap / dist) * d;
+          });
+          // Box faces: the sphere stays inside.
+          const double lo[3] = {ps[i].x.x - ri, ps[i].x.y - ri, ps[i].x.z - ri};
+          const double hi[3] = {ps[i].x.x + ri - size.x, ps[i].x.y + ri - size.y, ps[i].x.z + ri - size.z};
+          double *pc[3] = {&pi.x, &pi.y, &pi.z};
+          for (int k = 0; k < (planar ? 2 : 3); ++k) {
+            if (lo[k] < 0.0) {
+              *pc[k] -= lo[k];
+              worst = std::max(worst, -lo[k]);
+            }
+            if (hi[k] > 0.0) {
+              *pc[k] -= hi[k];
+              worst = std::max(worst, hi[k]);
+            }
+          }
+          push[i] = pi;
+          worstOf[i] = worst;
+        });
     const double worst = *std::max_element(worstOf.begin(), worstOf.end());
     if (sweep >= growSweeps && worst < tolerance)
       break; // within tolerance as it stands (a further push could overshoot it)
