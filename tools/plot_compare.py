@@ -9,8 +9,6 @@ first T seconds; --mean S averages the loads over consecutive windows of S secon
 recorded at different intervals then compare like with like: each record is already the mean
 over its interval).
 """
-import csv
-import gzip
 import pathlib
 import sys
 
@@ -20,17 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def read_loads(run):
-    path = run / "loads.csv"
-    opener = open
-    if not path.exists():
-        path, opener = run / "loads.csv.gz", gzip.open
-    with opener(path, "rt") as f:
-        rows = list(csv.DictReader(f))
-    if not rows:
-        sys.exit(f"plot_compare.py: {path} holds no records")
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+from plot_run import read_loads  # noqa: E402 (tools/ is the script's folder)
 
 
 def window_means(t, f, width):

@@ -11,6 +11,7 @@
 PNGs are written into the folder given.
 """
 import csv
+import gzip
 import json
 import math
 import pathlib
@@ -24,8 +25,14 @@ import numpy as np  # noqa: E402
 
 
 def read_loads(run):
-    with open(run / "loads.csv") as f:
+    """The columns of run/loads.csv (or loads.csv.gz, as a run packed off a GPU node has it)."""
+    path, opener = run / "loads.csv", open
+    if not path.exists() and (run / "loads.csv.gz").exists():
+        path, opener = run / "loads.csv.gz", gzip.open
+    with opener(path, "rt") as f:
         rows = list(csv.DictReader(f))
+    if not rows:
+        sys.exit(f"{path} holds no records")
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
