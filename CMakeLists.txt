@@ -40,13 +40,15 @@ function(icedem_host_only)
   endif()
 endfunction()
 
-add_library(icedem_config STATIC src/config/CaseFile.cpp src/io/LoadsFile.cpp src/io/SnapshotsFile.cpp src/io/Checkpoint.cpp)
+add_library(icedem_config STATIC src/config/CaseFile.cpp src/io/LoadsFile.cpp src/io/SnapshotsFile.cpp src/io/Checkpoint.cpp
+  src/io/TextFile.cpp)
 target_include_directories(icedem_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(icedem_config PRIVATE ${TOMLPP_INCLUDE_DIR})
 target_compile_definitions(icedem_config PRIVATE TOML_HEADER_ONLY=1 TOML_EXCEPTIONS=1)
 target_include_directories(icedem_config PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(icedem_config PUBLIC ${HDF5_C_LIBRARIES})
-icedem_host_only(src/config/CaseFile.cpp src/io/LoadsFile.cpp src/io/SnapshotsFile.cpp src/io/Checkpoint.cpp)
+icedem_host_only(src/config/CaseFile.cpp src/io/LoadsFile.cpp src/io/SnapshotsFile.cpp src/io/Checkpoint.cpp
+  src/io/TextFile.cpp)
 
 add_library(icedem_parallel STATIC src/parallel/Comm.cpp)
 target_include_directories(icedem_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

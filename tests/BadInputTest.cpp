@@ -198,3 +198,25 @@ TEST(ResolvedCase, RunsAndResolvesToItself) {
   EXPECT_NE(a.find("[derived]"), std::string::npos);
   EXPECT_NE(a.find("dt_stable_bound = "), std::string::npos);
 }
+
+// An error that escapes the run mid-way (here injected with the test-only ICEDEM_TEST_FAULT)
+// ends the process with status 1 and its message, never a crash; at set-up it is bad input
+// (status 2, nothing written).
+TEST(RunError, MidRunErrorEndsWithStatusOneAndItsMessage) {
+  const fs::path out = scratch() / "fault";
+  fs::remove_all(out);
+  ::setenv("ICEDEM_TEST_FAULT", "0:step:50", 1);
+  const Outcome o = runIcedem(writeCase("fault.toml", kValid).string() + " -o " + out.string());
+  ::setenv("ICEDEM_TEST_FAULT", "0:setup", 1);
+  const fs::path out2 = scratch() / "fault_setup";
+  fs::remove_all(out2);
+  const Outcome s = runIcedem(writeCase("fault.toml", kValid).string() + " -o " + out2.string());
+  ::unsetenv("ICEDEM_TEST_FAULT");
+  EXPECT_EQ(o.status, 1) << o.err;
+  EXPECT_NE(o.err.find("icedem: error: ICEDEM_TEST_FAULT: a fault injected before step 50 on rank 0"),
+            std::string::npos)
+      << o.err;
+  EXPECT_EQ(s.status, 2) << s.err;
+  EXPECT_NE(s.err.find("a fault injected at set-up on rank 0"), std::string::npos) << s.err;
+  EXPECT_FALSE(fs::exists(out2));
+}

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -128,5 +129,62 @@ TEST(Mpi, RestartFromTwoRanksOntoOneAndBack) {
   const auto b = icedem::readCheckpoint((out / "split" / "checkpoint.h5").string());
   EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
   EXPECT_EQ(a.d("case0/structure_v"), b.d("case0/structure_v"));
+  fs::remove_all(out);
+}
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  double seconds = 0.0;
+  std::string log;
+};
+
+/// `icedem run ARGS` on `ranks` ranks with ICEDEM_TEST_FAULT=fault, under a time limit of `limit`
+/// seconds (timeout(1): a hang ends as status 124 instead of holding the suite).
+Outcome runWithFault(int ranks, const std::string &fault, const std::string &args, const fs::path &out, int limit) {
+  const std::string log = out.string() + ".log";
+  const std::string cmd = "ICEDEM_TEST_FAULT=" + fault + " timeout -s KILL " + std::to_string(limit) + " " +
+                          mpirun(ranks) + "-x ICEDEM_TEST_FAULT " + icedemBinary() + " run " + args +
+                          " --threads 1 -q -o " + out.string() + " > " + log + " 2>&1";
+  const auto t0 = std::chrono::steady_clock::now();
+  const int raw = std::system(cmd.c_str());
+  Outcome o;
+  o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  o.log = readFile(log);
+  fs::remove(log);
+  return o;
+}
+
+} // namespace
+
+// An error on one rank ends every rank with that rank's message and status, within seconds; no
+// rank waits for ever in a collective. The limits: the run itself takes a few seconds on 2 ranks
+// (0.06 s of this case: about 10 s oversubscribed on a loaded 2-core machine); a hang would
+// hold it until the limit.
+TEST(Mpi, OneRankFailingAtSetUpEndsEveryRankAsBadInput) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_mpifault_setup_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink + " --set run.end_time=0.02";
+  const Outcome o = runWithFault(2, "1:setup", hsva, out, 120);
+  EXPECT_EQ(o.status, 2) << o.log;
+  EXPECT_NE(o.log.find("(rank 1) ICEDEM_TEST_FAULT: a fault injected at set-up on rank 1"), std::string::npos) << o.log;
+  EXPECT_LT(o.seconds, 60.0);
+  EXPECT_FALSE(fs::exists(out)) << "bad input must stop before anything is written";
+  std::printf("mpi: rank 1 failing at set-up: status %d on mpirun after %.1f s\n", o.status, o.seconds);
+  fs::remove_all(out);
+}
+
+TEST(Mpi, OneRankFailingMidRunEndsEveryRankWithItsMessage) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_mpifault_step_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink + " --set run.end_time=0.06";
+  const Outcome o = runWithFault(2, "1:step:2000", hsva, out, 120);
+  EXPECT_EQ(o.status, 1) << o.log;
+  EXPECT_NE(o.log.find("(rank 1) ICEDEM_TEST_FAULT: a fault injected before step 2000 on rank 1"), std::string::npos)
+      << o.log;
+  EXPECT_LT(o.seconds, 60.0);
+  std::printf("mpi: rank 1 failing before step 2000: status %d on mpirun after %.1f s\n", o.status, o.seconds);
   fs::remove_all(out);
 }

@@ -7,6 +7,7 @@
 #include "../io/Json.hpp"
 #include "../io/LoadsFile.hpp"
 #include "../io/SnapshotsFile.hpp"
+#include "../io/TextFile.hpp"
 #include "../structure/StructureModel.hpp"
 #include "../physics/IceMaterial.hpp"
 #include "../sim/Simulation.hpp"
@@ -196,6 +197,8 @@ struct CaseRun {
   }
   std::string casePath; ///< the case file as given (a restart reads the resolved copy)
   fs::path relDir;      ///< its folder relative to the run folder (checkpoint.h5 is there)
+  /// A restart: every column of the case's loads.h5 as it was before the run folder is touched.
+  std::map<std::string, std::vector<double>> recorded;
 
   int nSpheres() const { return int(config.spheres.size()); }
   int nWalls() const { return int(scene.walls.size()); }
@@ -204,15 +207,61 @@ struct CaseRun {
 
 } // namespace
 
+/// A fault injected for the tests of collective errors: ICEDEM_TEST_FAULT=RANK:setup fails that
+/// rank's set-up as bad input, RANK:step:N throws on that rank before step N. Unset: none.
+struct InjectedFault {
+  int rank = -1;
+  long long step = -1; ///< -1: at set-up
+  static InjectedFault fromEnvironment() {
+    InjectedFault f;
+    if (const char *v = std::getenv("ICEDEM_TEST_FAULT")) {
+      const std::string text(v);
+      const auto colon = text.find(':');
+      if (colon != std::string::npos) {
+        f.rank = std::atoi(text.substr(0, colon).c_str());
+        const std::string where = text.substr(colon + 1);
+        if (where.rfind("step:", 0) == 0)
+          f.step = std::atoll(where.substr(5).c_str());
+      }
+    }
+    return f;
+  }
+  bool atSetup(int rank) const { return rank == this->rank && step < 0; }
+  bool atStep(int rank, long long s) const { return rank == this->rank && step >= 0 && s == step; }
+};
+
+/// Every rank's outcome of a set-up stage, agreed collectively: when any rank failed, every rank
+/// returns the status of the first one that did, and rank 0 prints that rank's message.
+int agreeOnStage(const Comm &comm, int status, std::string message) {
+  int failed = -1;
+  const int agreed = comm.agree(status, message, &failed);
+  if (agreed != 0 && comm.root()) {
+    std::cerr << "icedem: error: ";
+    if (comm.distributed())
+      std::cerr << "(rank " << failed << ") ";
+    std::cerr << message << "\n";
+  }
+  return agreed;
+}
+
 int runMain(const RunOptions &options, const char *argv0) {
   // --wall-limit counts from here: the set-up (a random packing, reading a checkpoint) uses the
   // job slot's time too.
   const auto processStart = std::chrono::steady_clock::now();
+  // Under mpirun every rank runs the same steps; rank 0 alone writes the files and the
+  // messages, from numbers every rank holds (loads are reduced over the ranks). Every input
+  // (checkpoint, resolved case files, load records) is read by every rank before any rank
+  // writes anything, and every set-up error is agreed by all ranks, so none is left waiting.
+  const Comm &comm = Comm::world();
+  const bool writer = comm.root();
+  const InjectedFault fault = InjectedFault::fromEnvironment();
   // Everything about the input is checked before anything is written.
   std::vector<std::unique_ptr<CaseRun>> cases;
   const bool restart = !options.restartDir.empty();
   CheckpointData checkpoint;
   fs::path root; // the run folder: checkpoint.h5 and, for a batch, one folder per case
+  int stageStatus = kExitOk;
+  std::string stageMessage;
   try {
     if (restart) {
       root = options.restartDir;
@@ -239,6 +288,15 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (!fs::exists(resolved))
           throw ConfigError(resolved.string() + ": case file not found (needed to restart)");
         c->config = loadCase(resolved.string(), options.sets);
+        // The records up to the checkpoint are kept: read now, before loads.h5 is written anew.
+        const fs::path loadsPath = root / c->relDir / "loads.h5";
+        try {
+          for (const auto &name : loadColumnNames(loadsPath.string()))
+            c->recorded[name] = readLoadColumn(loadsPath.string(), name);
+        } catch (const std::runtime_error &e) {
+          throw ConfigError(loadsPath.string() + ": " + e.what() +
+                            " (the records before the checkpoint are needed to restart)");
+        }
         cases.push_back(std::move(c));
       }
     } else {
@@ -253,10 +311,17 @@ int runMain(const RunOptions &options, const char *argv0) {
         cases.push_back(std::move(c));
       }
     }
+    if (fault.atSetup(comm.rank()))
+      throw ConfigError("ICEDEM_TEST_FAULT: a fault injected at set-up on rank " + std::to_string(comm.rank()));
   } catch (const ConfigError &e) {
-    std::cerr << "icedem: error: " << e.what() << "\n";
-    return kExitBadInput;
+    stageStatus = kExitBadInput;
+    stageMessage = e.what();
+  } catch (const std::exception &e) {
+    stageStatus = kExitError;
+    stageMessage = e.what();
   }
+  if (const int agreed = agreeOnStage(comm, stageStatus, stageMessage))
+    return agreed;
   const bool batch = cases.size() > 1;
   if (!restart) {
     if (batch) {
@@ -302,23 +367,24 @@ int runMain(const RunOptions &options, const char *argv0) {
         throw ConfigError("the run has " + std::to_string(merged.walls.size()) + " walls; at most " +
                           std::to_string(kMaxWalls) + " (fewer cases in one batch)");
     } catch (const ConfigError &e) {
-      std::cerr << "icedem: error: " << e.what() << "\n";
-      return kExitBadInput;
+      stageStatus = kExitBadInput;
+      stageMessage = e.what();
+    } catch (const std::exception &e) {
+      stageStatus = kExitError;
+      stageMessage = e.what();
     }
-    // Under mpirun every rank runs the same steps; rank 0 alone writes the files and the
-    // messages, from numbers every rank holds (loads are reduced over the ranks).
-    const Comm &comm = Comm::world();
-    const bool writer = comm.root();
+    if (const int agreed = agreeOnStage(comm, stageStatus, stageMessage))
+      return agreed;
+    // From here on rank 0 writes in the run folder: every rank has read all it needs of it.
     for (auto &cp : cases) {
       CaseRun &c = *cp;
       c.out = c.relDir == "." ? root : root / c.relDir;
       std::error_code ec;
       if (writer)
         fs::create_directories(c.out, ec);
-      if (ec) {
-        std::cerr << "icedem: error: cannot create output folder " << c.out << ": " << ec.message() << "\n";
-        return kExitError;
-      }
+      if (const int agreed = agreeOnStage(comm, ec ? kExitError : kExitOk,
+                                          "cannot create output folder " + c.out.string() + ": " + ec.message()))
+        return agreed;
       c.totalSteps = (long long)std::ceil(c.config.run.endTime / params.dt - 1e-9);
       c.recordEvery = std::max(1LL, (long long)std::llround(c.config.run.recordInterval / params.dt));
       c.snapshotEvery = c.config.run.snapshotInterval > 0
@@ -340,8 +406,16 @@ int runMain(const RunOptions &options, const char *argv0) {
                                                              {"contact_zeta_wp", params.wallContact.zeta}};
       if (batch)
         derived.push_back({"batch_cases", double(cases.size())});
-      if (writer)
-        std::ofstream(c.out / "case.resolved.toml") << resolvedCaseToml(c.config, derived);
+      std::string writeError;
+      if (writer) {
+        try {
+          writeTextAtomically((c.out / "case.resolved.toml").string(), resolvedCaseToml(c.config, derived));
+        } catch (const std::runtime_error &e) {
+          writeError = e.what();
+        }
+      }
+      if (const int agreed = agreeOnStage(comm, writeError.empty() ? kExitOk : kExitError, writeError))
+        return agreed;
     }
     long long runSteps = 0;
     for (auto &c : cases)
@@ -391,31 +465,48 @@ int runMain(const RunOptions &options, const char *argv0) {
           c.columns.push_back({"sphere" + std::to_string(k) + "_" + q, q[0] == 'F' ? "N" : q[0] == 'v' ? "m/s" : "m"});
       if (c.config.bending.present)
         c.columns.push_back({"loader_displacement_m", "m"});
-      // A restart keeps the records up to the checkpoint (later ones were written after it).
+      // A restart keeps the records up to the checkpoint (later ones were written after it),
+      // from the columns every rank read before the run folder was touched.
       std::vector<std::vector<double>> kept;
       if (restart) {
         const long long upTo = checkpoint.i("engine/counters").at(0);
-        try {
-          std::vector<std::vector<double>> cols;
-          for (const auto &col : c.columns)
-            cols.push_back(readLoadColumn((c.out / "loads.h5").string(), col.name));
-          for (size_t r = 0; r < cols[0].size() && cols[1][r] <= double(upTo); ++r) {
-            std::vector<double> row;
-            for (const auto &col : cols)
-              row.push_back(r < col.size() ? col[r] : NAN);
-            kept.push_back(row);
+        std::string missing;
+        std::vector<const std::vector<double> *> cols;
+        for (const auto &col : c.columns) {
+          const auto it = c.recorded.find(col.name);
+          if (it == c.recorded.end()) {
+            missing = col.name;
+            break;
           }
+          cols.push_back(&it->second);
+        }
+        if (const int agreed = agreeOnStage(comm, missing.empty() ? kExitOk : kExitBadInput,
+                                            (c.out / "loads.h5").string() + ": no column '" + missing +
+                                                "' (the records before the checkpoint are needed to restart)"))
+          return agreed;
+        for (size_t r = 0; r < cols[0]->size() && r < cols[1]->size() && (*cols[1])[r] <= double(upTo); ++r) {
+          std::vector<double> row;
+          for (const auto *col : cols)
+            row.push_back(r < col->size() ? (*col)[r] : NAN);
+          kept.push_back(row);
+        }
+        c.recorded.clear();
+      }
+      // The record files are written beside their final names and renamed over them once they
+      // hold the kept records, so a run stopped here still leaves the old records to restart from.
+      std::string openError;
+      if (writer) {
+        try {
+          c.loads.open(c.out / "loads.csv.part");
+          if (!c.loads)
+            throw std::runtime_error("cannot write " + (c.out / "loads.csv.part").string());
+          c.loadsH5 = std::make_unique<LoadsFile>((c.out / "loads.h5.part").string(), c.columns);
         } catch (const std::runtime_error &e) {
-          std::cerr << "icedem: error: " << (c.out / "loads.h5").string() << ": " << e.what()
-                    << " (the records before the checkpoint are needed to restart)\n";
-          return kExitBadInput;
+          openError = e.what();
         }
       }
-      comm.barrier(); // every rank has read the records before rank 0 writes the files anew
-      if (writer) {
-        c.loads.open(c.out / "loads.csv");
-        c.loadsH5 = std::make_unique<LoadsFile>((c.out / "loads.h5").string(), c.columns);
-      }
+      if (const int agreed = agreeOnStage(comm, openError.empty() ? kExitOk : kExitError, openError))
+        return agreed;
       for (size_t k = 0; k < c.columns.size(); ++k)
         c.loads << (k ? "," : "") << c.columns[k].name;
       c.loads << "\n";
@@ -431,8 +522,20 @@ int runMain(const RunOptions &options, const char *argv0) {
             return int(k);
         return -1;
       };
-      for (const auto &row : kept) {
+      for (const auto &row : kept)
         c.writeRow(row);
+      if (writer) {
+        c.loads.flush();
+        c.loadsH5->flush();
+        std::error_code e1, e2;
+        fs::rename(c.out / "loads.csv.part", c.out / "loads.csv", e1);
+        fs::rename(c.out / "loads.h5.part", c.out / "loads.h5", e2);
+        openError = e1 ? e1.message() : e2 ? e2.message() : std::string();
+      }
+      if (const int agreed = agreeOnStage(comm, openError.empty() ? kExitOk : kExitError,
+                                          "cannot move the load records into " + c.out.string() + ": " + openError))
+        return agreed;
+      for (const auto &row : kept) {
         if (c.structureWall >= 0) {
           c.seriesT.push_back(row[0]);
           c.seriesFx.push_back(row[column("structure_Fx_N")]);
@@ -473,9 +576,11 @@ int runMain(const RunOptions &options, const char *argv0) {
             sim.freeze(c.firstParticle, c.idEnd()); // (a checkpoint of an earlier version holds it unfrozen)
         }
       } catch (const std::runtime_error &e) {
-        std::cerr << "icedem: error: " << (root / "checkpoint.h5").string() << ": " << e.what() << "\n";
-        return kExitBadInput;
+        stageStatus = kExitBadInput;
+        stageMessage = (root / "checkpoint.h5").string() + ": " + e.what();
       }
+      if (const int agreed = agreeOnStage(comm, stageStatus, stageMessage))
+        return agreed;
     }
     const long long firstStep = sim.steps();
 
@@ -646,6 +751,9 @@ int runMain(const RunOptions &options, const char *argv0) {
         writeRunCheckpoint(wallSeconds());
         lastCheckpoint = wallSeconds();
       }
+      if (fault.atStep(comm.rank(), sim.steps()))
+        throw std::runtime_error("ICEDEM_TEST_FAULT: a fault injected before step " + std::to_string(sim.steps()) +
+                                 " on rank " + std::to_string(comm.rank()));
       sim.step();
       particleSteps += active;
       std::vector<CaseRun *> snapshotsDue;
@@ -795,7 +903,7 @@ int runMain(const RunOptions &options, const char *argv0) {
               .add("brine_volume", brineVolumeFraction(c.config.bond.salinity, c.config.bond.temperature));
       }
       if (writer)
-        std::ofstream(c.out / "summary.json") << summary.str() << "\n";
+        writeTextAtomically((c.out / "summary.json").string(), summary.str() + "\n");
       if (!c.failure.empty()) {
         if (writer)
           std::cerr << "icedem: run stopped: " << c.failure << "\n"

@@ -60,18 +60,37 @@ int main(int argc, char **argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : icedem::kExitBadInput;
   }
-  if (*runCmd) {
-    if (run.casePaths.empty() && run.restartDir.empty()) {
-      std::cerr << "icedem run: give a case file (or several), or --restart RUN_DIR\n";
-      return icedem::kExitBadInput;
+  // An error that escapes a command (a file that cannot be written, memory, a fault found on one
+  // rank mid-run) ends the process with its message and status 1; under mpirun it ends every
+  // rank at once (MPI_Abort), since the others may be waiting in a collective for this one.
+  const icedem::Comm &comm = icedem::Comm::world();
+  auto fatal = [&](const std::string &what) -> int {
+    std::cerr << "icedem: error: ";
+    if (comm.distributed())
+      std::cerr << "(rank " << comm.rank() << ") ";
+    std::cerr << what << "\n" << std::flush;
+    if (comm.distributed())
+      comm.abort(icedem::kExitError);
+    return icedem::kExitError;
+  };
+  try {
+    if (*runCmd) {
+      if (run.casePaths.empty() && run.restartDir.empty()) {
+        std::cerr << "icedem run: give a case file (or several), or --restart RUN_DIR\n";
+        return icedem::kExitBadInput;
+      }
+      return icedem::runMain(run, argv[0]);
     }
-    return icedem::runMain(run, argv[0]);
+    if (*benchCmd)
+      return icedem::benchMain(bench, argv[0]);
+    if (*analyzeCmd)
+      return icedem::analyzeMain(loadsPath);
+    if (*infoCmd)
+      return icedem::infoMain(infoThreads, argv[0]);
+  } catch (const std::bad_alloc &) {
+    return fatal("out of memory");
+  } catch (const std::exception &e) {
+    return fatal(e.what());
   }
-  if (*benchCmd)
-    return icedem::benchMain(bench, argv[0]);
-  if (*analyzeCmd)
-    return icedem::analyzeMain(loadsPath);
-  if (*infoCmd)
-    return icedem::infoMain(infoThreads, argv[0]);
   return icedem::kExitBadInput;
 }

@@ -160,6 +160,37 @@ void Comm::barrier() const {
     MPI_Barrier(MPI_COMM_WORLD);
 }
 
+int Comm::agree(int status, std::string &message, int *failedRank) const {
+  if (failedRank)
+    *failedRank = status != 0 ? rank_ : -1;
+  if (size_ == 1)
+    return status;
+  std::vector<int> all(size_t(size_), 0);
+  MPI_Allgather(&status, 1, MPI_INT, all.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  int first = -1;
+  for (int r = 0; r < size_ && first < 0; ++r)
+    if (all[size_t(r)] != 0)
+      first = r;
+  if (failedRank)
+    *failedRank = first;
+  if (first < 0)
+    return 0;
+  long long n = (long long)message.size();
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, first, MPI_COMM_WORLD);
+  std::string text(size_t(n), ' ');
+  if (rank_ == first)
+    text = message;
+  MPI_Bcast(text.data(), int(n), MPI_CHAR, first, MPI_COMM_WORLD);
+  message = text;
+  return all[size_t(first)];
+}
+
+void Comm::abort(int status) const {
+  if (gMpiStarted && size_ > 1)
+    MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);
+}
+
 #else // one rank
 
 MpiSession::MpiSession(int &, char **&) {}
@@ -185,6 +216,12 @@ std::vector<double> Comm::allGather(const std::vector<double> &part) const { ret
 std::vector<std::vector<double>> Comm::gather(const std::vector<double> &part) const { return {part}; }
 void Comm::broadcast(std::vector<double> &) const {}
 void Comm::barrier() const {}
+int Comm::agree(int status, std::string &, int *failedRank) const {
+  if (failedRank)
+    *failedRank = status != 0 ? 0 : -1;
+  return status;
+}
+void Comm::abort(int status) const { std::_Exit(status); }
 
 #endif
 

@@ -41,6 +41,16 @@ public:
   void broadcast(std::vector<double> &v) const;
   void barrier() const;
 
+  /// \brief Collective error agreement: every rank passes its own status (0: none) and message.
+  /// Returns on every rank the status of the lowest-numbered rank that failed (0 when none did)
+  /// and sets `message` to that rank's message and `failedRank` to its rank. Every rank calls it
+  /// at the same point, so no rank is left waiting for one that has given up.
+  int agree(int status, std::string &message, int *failedRank = nullptr) const;
+
+  /// \brief Ends every rank of the run now with `status` (MPI_Abort); the one-rank case exits the
+  /// process. For an error found on one rank where the others may be inside a collective.
+  [[noreturn]] void abort(int status) const;
+
 private:
   int rank_ = 0, size_ = 1;
   friend class MpiSession;
