@@ -13,6 +13,12 @@ struct BondLaw {
   double sigmaB = 0.0;  ///< tensile (normal) strength [Pa]
   double tauB = 0.0;    ///< shear strength [Pa]
   double zeta = 0.0;    ///< viscous damping ratio of every bond mode
+  /// Break test on the elastic force and moments only (true) or on those transmitted, the
+  /// viscous part included (false).
+  bool elasticBreak = false;
+  /// Eq. 3 as printed, |F_n| / A (true: compression fails a bond as tension does), or the signed
+  /// F_n / A of Potyondy & Cundall, tension positive (false).
+  bool absoluteNormal = false;
 };
 
 /// \brief Cross-section of one bond.
@@ -85,6 +91,8 @@ KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair
   double fn = kN * (L - L0); // tension positive
   Vec3 fs = st.shear, mb = st.bending;
   double mt = st.twist;
+  const double fnElastic = fn, mtElastic = mt;
+  const Vec3 fsElastic = fs, mbElastic = mb;
   if (law.zeta > 0.0) {
     // Viscous damping of every mode: c = 2 zeta sqrt(m_eff k), C_s / C_n = sqrt(K_s / K_n).
     const double cN = 2.0 * law.zeta * sqrtd(p.ma * p.mb / (p.ma + p.mb) * kN);
@@ -99,8 +107,10 @@ KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair
   // sigma = F_n / A + |M_s| R / I, tau = |F_s| / A + |M_n| R / J, with R / I = 4 / (A R).
   const double invA = 1.0 / s.A;
   const double rOverI = 4.0 * invA / s.R;
-  out.sigma = fn * invA + norm(mb) * rOverI;
-  out.tau = norm(fs) * invA + fabsd(mt) * 0.5 * rOverI;
+  const double fnTest = law.elasticBreak ? fnElastic : fn, mtTest = law.elasticBreak ? mtElastic : mt;
+  const Vec3 fsTest = law.elasticBreak ? fsElastic : fs, mbTest = law.elasticBreak ? mbElastic : mb;
+  out.sigma = (law.absoluteNormal ? fabsd(fnTest) : fnTest) * invA + norm(mbTest) * rOverI;
+  out.tau = norm(fsTest) * invA + fabsd(mtTest) * 0.5 * rOverI;
   out.broken = out.sigma >= law.sigmaB || out.tau >= law.tauB;
 
   const Vec3 moment = mt * n + mb;

@@ -153,7 +153,7 @@ std::string physicsKey(const SimParams &p) {
   law(p.wallContact);
   const BondLaw &b = p.bond;
   s << b.kn << ' ' << b.modulus << ' ' << b.ksRatio << ' ' << b.lambda << ' ' << b.sigmaB << ' ' << b.tauB << ' '
-    << b.zeta << ' ';
+    << b.zeta << ' ' << b.elasticBreak << ' ' << b.absoluteNormal << ' ';
   s << p.gravity.x << ' ' << p.gravity.y << ' ' << p.gravity.z << ' ' << p.water << ' ';
   const WaterLaw &w = p.waterLaw;
   s << w.density << ' ' << w.level << ' ' << w.gravity << ' ' << w.drag << ' ' << w.current.x << ' ' << w.current.y
@@ -182,6 +182,8 @@ struct CaseRun {
   std::unique_ptr<LoadsFile> loadsH5;
   std::unique_ptr<ThreePointBending> bendingTest;
   std::vector<double> peakWallForce, peakSphereForce, wallForceSum;
+  /// The structure's largest |F_x| and |F_z| of any single step (the records are 1 ms means).
+  std::vector<double> stepMaxForce{0.0, 0.0};
   long long wallForceSteps = 0;
   std::vector<double> seriesT, seriesFx, seriesFz, seriesSx; // structure load history for the analysis
   std::unique_ptr<SnapshotsFile> snapshots;
@@ -567,6 +569,8 @@ int runMain(const RunOptions &options, const char *argv0) {
           };
           c.structure->restore(vec("structure_q"), vec("structure_v"), vec("structure_a"));
           c.peakWallForce = checkpoint.d(key + "peak_wall_force");
+          if (checkpoint.doubles.count(key + "step_max_force")) // (absent from earlier checkpoints)
+            c.stepMaxForce = checkpoint.d(key + "step_max_force");
           c.peakSphereForce = checkpoint.d(key + "peak_sphere_force");
           c.wallForceSum = checkpoint.d(key + "wall_force_sum");
           c.wallForceSteps = checkpoint.integer(key + "wall_force_steps");
@@ -605,6 +609,7 @@ int runMain(const RunOptions &options, const char *argv0) {
         put("structure_v", c.structure->qdot());
         put("structure_a", c.structure->qddot());
         cp.doubles[key + "peak_wall_force"] = c.peakWallForce;
+        cp.doubles[key + "step_max_force"] = c.stepMaxForce;
         cp.doubles[key + "peak_sphere_force"] = c.peakSphereForce;
         cp.doubles[key + "wall_force_sum"] = c.wallForceSum;
         cp.ints[key + "wall_force_steps"] = {c.wallForceSteps};
@@ -629,6 +634,11 @@ int runMain(const RunOptions &options, const char *argv0) {
         c.peakWallForce[k] =
             std::max(c.peakWallForce[k],
                      std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] + wf[3 * k + 2] * wf[3 * k + 2]));
+      }
+      if (c.structureWall >= 0) {
+        const double *sf = all.data() + 3 * c.structureWall;
+        c.stepMaxForce[0] = std::max(c.stepMaxForce[0], std::fabs(sf[0]));
+        c.stepMaxForce[1] = std::max(c.stepMaxForce[1], std::fabs(sf[2]));
       }
       ++c.wallForceSteps;
     };
@@ -879,7 +889,10 @@ int runMain(const RunOptions &options, const char *argv0) {
       }
       if (c.structureWall >= 0) {
         const double v = relativeIceSpeed(c.config), tau = breakingSmoothing(c.config);
-        summary.add("ice_speed_m_per_s", v);
+        summary.add("ice_speed_m_per_s", v)
+            .add("load_record_s", c.config.run.recordInterval)
+            .add("Fx_step_max_N", c.stepMaxForce[0])
+            .add("Fz_step_max_N", c.stepMaxForce[1]);
         addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFx, tau), "", v);
         addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFz, tau), "_z", v);
         addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesSx, tau), "_support", v);

@@ -15,6 +15,11 @@ struct ConfigError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The load measure of every case with a structure: wall and structure forces recorded as means
+/// over this many seconds (a boxcar over the steps of each record); F0, Fb, Fc and the maxima of
+/// Fx and Fz are statistics of these means.
+constexpr double kStructureLoadRecord = 1e-3;
+
 struct RunConfig {
   double endTime = 0.1;               ///< simulated time [s]
   double dt = 0.0;                    ///< time step [s]; 0: dt_safety x stable bound
@@ -44,12 +49,14 @@ struct ContactConfig {
 };
 
 struct BondConfig {
-  double radiusRatio = 1.0;   ///< lambda: bond radius = lambda min(ri, rj)
-  double sigmaBMax = 0.5e6;   ///< maximum bond strength [Pa]
-  double tauRatio = 1.0;      ///< tau_b / sigma_b
-  double salinity = -1.0;     ///< [ppt]; < 0: no brine reduction
-  double temperature = -1e9;  ///< [deg C]; needed with salinity
-  double dampingRatio = -1.0; ///< bond viscous damping ratio; < 0: that of e_pp
+  double radiusRatio = 1.0;                 ///< lambda: bond radius = lambda min(ri, rj)
+  double sigmaBMax = 0.5e6;                 ///< maximum bond strength [Pa]
+  double tauRatio = 1.0;                    ///< tau_b / sigma_b
+  double salinity = -1.0;                   ///< [ppt]; < 0: no brine reduction
+  double temperature = -1e9;                ///< [deg C]; needed with salinity
+  double dampingRatio = -1.0;               ///< bond viscous damping ratio; < 0: that of e_pp
+  std::string failureForce = "transmitted"; ///< break test on the "transmitted" (elastic + viscous) or "elastic" force
+  std::string normalStress = "signed";      ///< F_n / A "signed" (tension positive) or "absolute" (Eq. 3 as printed)
 };
 
 /// The random plate's packing density: the fraction of the sheet's area its particles' equators

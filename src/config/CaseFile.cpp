@@ -133,6 +133,10 @@ void describeBond(BondConfig &c, Table &t) {
                 "ice salinity [ppt]; with temperature: sigma_b = exp(-4.29 sqrt(v_b)) sigma_b_max");
   t.optionalNum("temperature", c.temperature, -1e9, {-273.15, 0, false, false}, "ice temperature [deg C], below 0");
   t.num("damping_ratio", c.dampingRatio, {-1, 1, true, true}, "bond damping ratio; -1 = that of e_pp");
+  t.str("failure_force", c.failureForce, {"transmitted", "elastic"},
+        "break test on the transmitted (elastic + viscous) or the elastic bond force and moments");
+  t.str("normal_stress", c.normalStress, {"signed", "absolute"},
+        "normal stress of the break test: signed F_n/A (tension positive) or |F_n|/A (Eq. 3 as printed)");
 }
 
 void describePlate(PlateConfig &c, Table &t) {
@@ -446,6 +450,10 @@ void checkCrossFields(const CaseConfig &c) {
       if (c.structure.profileZ[k] < c.structure.profileZ[k - 1])
         throw ConfigError(f + ": structure.profile_z must ascend");
   }
+  if (c.structure.present && std::fabs(c.run.recordInterval - kStructureLoadRecord) > 1e-12)
+    throw ConfigError(f + ": run.record_interval = " + std::to_string(c.run.recordInterval) +
+                      " s with a [structure]; allowed: 0.001 (the ice load on a structure is recorded and analysed "
+                      "as means over 1 ms in every case, so that F0, Fb and Fc mean the same everywhere)");
   if (c.structure.present && !(c.structure.bottom < c.structure.top))
     throw ConfigError(f + ": structure.bottom must be below structure.top");
   if (c.walls.size() + (c.structure.present ? 1 : 0) + (c.bending.present ? 3 : 0) > 8)

@@ -539,6 +539,8 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.bond.sigmaB = beta * c.bond.sigmaBMax;
   p.bond.tauB = c.bond.tauRatio * p.bond.sigmaB;
   p.bond.zeta = c.bond.dampingRatio < 0 ? p.particleContact.zeta : c.bond.dampingRatio;
+  p.bond.elasticBreak = c.bond.failureForce == "elastic";
+  p.bond.absoluteNormal = c.bond.normalStress == "absolute";
 
   p.gravity = vec(c.run.gravity);
   p.driveVelocity = vec(c.plate.driveVelocity);
