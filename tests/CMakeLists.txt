@@ -16,7 +16,8 @@ add_executable(icedem_tests
   PlateTest.cpp
   HsvaTest.cpp
   LoadAnalysisTest.cpp
-  RestartTest.cpp)
+  RestartTest.cpp
+  FloatingPlateTest.cpp)
 if(ICEDEM_ENABLE_MPI)
   # The decomposition tests start `mpirun -np 2` and `-np 3` of the icedem binary.
   target_sources(icedem_tests PRIVATE MpiTest.cpp)

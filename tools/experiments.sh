@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# The experiments that decide the model rules (docs/validation.md, "Experiments"). Each writes
+# its case variants (tools/case_variant.py), runs those that share every law as one batch, and
+# appends one row per case to DIR/experiments.csv (tools/experiments_table.py).
+#
+#   tools/experiments.sh NAME [-o DIR] [--end SECONDS] [--icedem PATH] [--wall-limit S]
+#
+#   packing   E2 + E6: the HSVA 0.38 m/s case with the hexagonal, square (cubic) and random
+#             monolayer on the 2.8 m sheet, and the hexagonal and square sheets 1.4 and 4.2 m
+#             wide (the cone on the centre line); a batch of 6 and the random sheet alone
+#   strength  E3: the HSVA case at 0.38 and 0.1 m/s with sigma_b_max 0.25 and 1.0 MPa (the
+#             0.5 MPa runs are the packing experiment's and the paper cases'); two batches of 2
+#   breaktest the HSVA 0.38 m/s case with the break test on the elastic force only, and with
+#             Eq. 3's |F_n|; two runs
+#   bohai     E1: both Bohai cones with 1 ms records; one batch of 2
+#   seaice    E5: both Bohai cones with Section 3's sea-ice strength (sigma_b_max 1.5 MPa); one batch
+#
+# DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
+# settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
+# to run the strength experiment on another lattice).
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+if [ -x "$here/icedem.sh" ]; then
+  icedem=$here/icedem.sh
+  cases=$here/cases
+else
+  "$here/build.sh" >&2
+  icedem=$here/../build/icedem
+  cases=$here/../cases
+fi
+[ $# -ge 1 ] || { sed -n 2,22p "${BASH_SOURCE[0]}"; exit 2; }
+name=$1
+shift
+out=runs/experiments
+end=
+limit=()
+while [ $# -gt 0 ]; do
+  case $1 in
+  -o) out=$2; shift ;;
+  --end) end=$2; shift ;;
+  --icedem) icedem=$2; shift ;;
+  --wall-limit) limit=(--wall-limit "$2"); shift ;;
+  *) echo "experiments.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+  shift
+done
+mkdir -p "$out/cases"
+read -r -a common <<<"${ICEDEM_EXP_SET:-}"
+[ -n "$end" ] && common+=("run.end_time=$end")
+
+# variant NAME BASE key=value ...: writes $out/cases/NAME.toml and prints its path
+variant() {
+  local v=$1 base=$2
+  shift 2
+  python3 "$here/case_variant.py" "$base" "$out/cases/$v.toml" "$@" "${common[@]}"
+  echo "$out/cases/$v.toml"
+}
+# batch NAME CASE...: runs the cases as one batch into $out/NAME and tabulates them
+batch() {
+  local b=$1
+  shift
+  local rc=0
+  "$icedem" run "$@" -o "$out/$b" -q "${limit[@]}" || rc=$?
+  [ -f "$out/experiments.csv" ] || python3 "$here/experiments_table.py" --header >"$out/experiments.csv"
+  python3 "$here/experiments_table.py" "$out/$b" "$name" >>"$out/experiments.csv"
+  return $rc
+}
+
+hsva=$cases/hsva/cone_v380.toml
+# The HSVA variants keep a snapshot a second (for the pictures), few enough to carry off a node.
+hsnap=run.snapshot_interval=1.0
+case $name in
+packing)
+  list=()
+  for p in hex cubic; do
+    list+=("$(variant "${p}_w2.8" "$hsva" "plate.packing=\"$p\"" $hsnap)")
+  done
+  for p in hex cubic; do
+    for w in 1.4 4.2; do
+      list+=("$(variant "${p}_w$w" "$hsva" "plate.packing=\"$p\"" "plate.width=$w" $hsnap \
+        "structure.position=[3.835, $(python3 -c "print($w / 2)"), 0.0]")")
+    done
+  done
+  batch packing "${list[@]}"
+  # the random plate's radii spread (1 +- 0.1) D / 2 sets another skin: a batch of its own
+  batch packing_random "$(variant random_w2.8 "$hsva" 'plate.packing="random"' $hsnap)"
+  ;;
+strength)
+  for s in 0.25e6 1.0e6; do
+    batch "sigma_$s" "$(variant "v380_sigma$s" "$hsva" "bond.sigma_b_max=$s" $hsnap)" \
+      "$(variant "v100_sigma$s" "$cases/hsva/cone_v100.toml" "bond.sigma_b_max=$s" $hsnap)"
+  done
+  ;;
+breaktest)
+  batch elastic "$(variant v380_elastic "$hsva" 'bond.failure_force="elastic"' $hsnap)"
+  batch absolute "$(variant v380_absolute "$hsva" 'bond.normal_stress="absolute"' $hsnap)"
+  ;;
+bohai)
+  batch bohai "$(variant upward "$cases/bohai/upward.toml")" "$(variant downward "$cases/bohai/downward.toml")"
+  ;;
+seaice)
+  batch seaice "$(variant upward_1.5MPa "$cases/bohai/upward.toml" bond.sigma_b_max=1.5e6)" \
+    "$(variant downward_1.5MPa "$cases/bohai/downward.toml" bond.sigma_b_max=1.5e6)"
+  ;;
+*)
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice)" >&2
+  exit 2
+  ;;
+esac
