@@ -71,7 +71,7 @@ TEST(Determinism, ThreadCountChangesNothing) {
   const fs::path out = fs::temp_directory_path() / ("icedem_threads_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string hsva = test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set "
-                                               "plate.width=0.8 --set structure.position=[0.922,0.4,0.0] --set "
+                                               "plate.width=0.8 --set structure.position=[0.906,0.4,0.0] --set "
                                                "run.end_time=0.06 --set run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(hsva + " --threads 1", out / "one"));
   ASSERT_TRUE(test::runQuiet(hsva + " --threads 2 --set run.sort_interval=37", out / "two"));

@@ -18,7 +18,7 @@ TEST(HsvaRegression, ShortRunLoadsTheConeAlongPlusX) {
   const fs::path out = fs::temp_directory_path() / ("icedem_hsva_" + std::to_string(::getpid()));
   fs::remove_all(out);
   ASSERT_TRUE(runQuiet(sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set plate.width=0.8"
-                                     " --set structure.position=[0.922,0.4,0.0] --set run.end_time=0.08",
+                                     " --set structure.position=[0.906,0.4,0.0] --set run.end_time=0.08",
                        out));
   const std::string s = readFile(out / "summary.json");
   const double F0 = jsonNumber(s, "F0_N"), mean = jsonNumber(s, "mean_N"), F0z = jsonNumber(s, "F0_N_z");
@@ -56,7 +56,7 @@ TEST(Batch, EachCaseAsInItsOwnRun) {
   const fs::path out = fs::temp_directory_path() / ("icedem_batch_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string shrink = " --set plate.length=0.6 --set plate.width=0.8"
-                             " --set structure.position=[0.922,0.4,0.0] --set run.end_time=0.06";
+                             " --set structure.position=[0.906,0.4,0.0] --set run.end_time=0.06";
   const std::string a = sourceDir() + "/cases/hsva/cone_v380.toml", b = sourceDir() + "/cases/hsva/cone_v100.toml";
   ASSERT_TRUE(runQuiet(a + shrink, out / "single"));
   ASSERT_TRUE(runQuiet(a + " " + b + shrink, out / "batch"));
@@ -91,7 +91,7 @@ TEST(Batch, FinishedCaseIsFrozenAndTheOthersGoOn) {
     std::ofstream(path) << text;
     return path.string();
   };
-  const std::string shrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.922,0.4,0.0]";
+  const std::string shrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.906,0.4,0.0]";
   const std::string a = caseWithEnd("cone_v380.toml", "a", "0.06"), b = caseWithEnd("cone_v100.toml", "b", "0.03");
   const std::string aShort = caseWithEnd("cone_v380.toml", "a_short", "0.03");
   ASSERT_TRUE(runQuiet(a + shrink, out / "a_alone"));

@@ -19,7 +19,7 @@ using namespace icedem::test;
 
 namespace {
 
-const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.922,0.4,0.0]"
+const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.906,0.4,0.0]"
                             " --set run.snapshot_interval=0.02";
 
 std::string mpirun(int ranks) {

@@ -18,7 +18,7 @@ using namespace icedem::test;
 
 namespace {
 // The HSVA cone breaking a small sheet: bonds break and contacts form in both halves.
-const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.922,0.4,0.0]"
+const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.906,0.4,0.0]"
                             " --set run.snapshot_interval=0.01";
 } // namespace
 
