@@ -1,21 +1,25 @@
 #!/usr/bin/env bash
-# The HSVA reference cases at all four speeds as one batch, then the test suite, on one GPU.
+# The HSVA reference cases at all four speeds as one batch (7 s each), then both Bohai cones for
+# what is left of BUDGET seconds, on one GPU node from the bundle; records, summaries and
+# snapshots of each case packed into OUT.
+#   device_final.sh OUT [BUDGET] [HSVA_WALL_LIMIT]
 set -uo pipefail
 out=$1
 BUDGET=${2:-560}
+HSVA_LIMIT=${3:-400}
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 cd "$here"
 export OMP_PROC_BIND=false
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader >"$out/device.txt" 2>&1
 ./icedem.sh run cases/hsva/cone_v040.toml cases/hsva/cone_v100.toml cases/hsva/cone_v200.toml cases/hsva/cone_v380.toml \
-  --set run.end_time=7 --set run.snapshot_interval=1.0 -o /tmp/hsva -q --wall-limit 400 >"$out/hsva.log" 2>&1
+  --set run.end_time=7 --set run.snapshot_interval=1.0 -o /tmp/hsva -q --wall-limit "$HSVA_LIMIT" >"$out/hsva.log" 2>&1
 echo "hsva rc=$?"
 for c in cone_v040 cone_v100 cone_v200 cone_v380; do
   tar -C /tmp/hsva -czf "$out/$c.tar.gz" --exclude=checkpoint.h5 "$c"
 done
 # Both Bohai cones as one batch, for what the remaining time allows (a checkpoint at the stop).
 left=$((BUDGET - SECONDS))
-./icedem.sh run cases/bohai/upward.toml cases/bohai/downward.toml --set run.snapshot_interval=2.0 -o /tmp/bohai -q \
+[ "$left" -gt 60 ] && ./icedem.sh run cases/bohai/upward.toml cases/bohai/downward.toml --set run.snapshot_interval=2.0 -o /tmp/bohai -q \
   --wall-limit "$left" >"$out/bohai.log" 2>&1
 echo "bohai rc=$? after ${SECONDS} s"
 for c in upward downward; do
