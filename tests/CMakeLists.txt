@@ -30,3 +30,13 @@ target_compile_definitions(icedem_tests PRIVATE
 add_dependencies(icedem_tests icedem)
 gtest_discover_tests(icedem_tests DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+
+# The input surface fuzzed (tools/fuzz.py): 300 mutated case files, damaged checkpoints and
+# damaged load files, each of which must end with status 0, 2, 3 or 4, never a crash or a hang.
+find_program(ICEDEM_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(ICEDEM_PYTHON3)
+  add_test(NAME Fuzz.ThreeHundredInputsEndCleanly
+           COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/fuzz.py 300 --seed 11 --jobs 1
+                   --icedem $<TARGET_FILE:icedem>)
+  set_tests_properties(Fuzz.ThreeHundredInputsEndCleanly PROPERTIES TIMEOUT 900)
+endif()

@@ -209,6 +209,46 @@ struct CaseRun {
 
 } // namespace
 
+/// Bytes of device memory a bonded particle takes (its state, bond and contact rows, cell lists:
+/// 1023-1136 B measured by `icedem bench`), and of host memory while the scene is built (the
+/// scene's particle and bond records, the host copies).
+constexpr double kDeviceBytesPerParticle = 1200.0, kHostBytesPerParticle = 400.0;
+
+/// A run too large for the memory is bad input: refused before anything is built, naming what
+/// it needs and what is free (the device's memory on a GPU, the host's on CPUs; under MPI each
+/// rank holds its share of the particles, ghosts aside).
+void checkMemory(const std::vector<std::unique_ptr<CaseRun>> &cases, const Comm &comm) {
+  auto sig3 = [](double v) {
+    std::ostringstream s;
+    s.precision(3);
+    s << v;
+    return s.str();
+  };
+  auto gb = [&](double b) { return sig3(b / 1e9) + " GB"; };
+  double n = 0.0;
+  for (const auto &c : cases)
+    n += estimatedParticles(c->config);
+  if (!(n < 2.0e9))
+    throw ConfigError("the run would hold about " + sig3(n) +
+                      " particles; at most 2e9 (particle ids are 32-bit): a smaller sheet (plate.length, "
+                      "plate.width) or larger particles (ice.diameter)");
+  const double share = n / comm.size();
+  const bool separateDevice = Simulation::deviceBytesFree() != Simulation::hostBytesFree();
+  const double needDevice = share * (kDeviceBytesPerParticle + (separateDevice ? 0.0 : kHostBytesPerParticle));
+  const double needHost = share * kHostBytesPerParticle;
+  const long long freeDevice = Simulation::deviceBytesFree(), freeHost = Simulation::hostBytesFree();
+  if (freeDevice >= 0 && needDevice > double(freeDevice))
+    throw ConfigError("the run needs about " + gb(needDevice) +
+                      (separateDevice ? " of device memory (" : " of memory (") + std::to_string((long long)share) +
+                      " particles x " + std::to_string(int(kDeviceBytesPerParticle)) + " B) and " +
+                      gb(double(freeDevice)) +
+                      " are free: a smaller sheet (plate.length, plate.width), larger particles (ice.diameter) "
+                      "or more ranks");
+  if (separateDevice && freeHost >= 0 && needHost > double(freeHost))
+    throw ConfigError("the run needs about " + gb(needHost) + " of host memory to build its scene and " +
+                      gb(double(freeHost)) + " are free");
+}
+
 /// A fault injected for the tests of collective errors: ICEDEM_TEST_FAULT=RANK:setup fails that
 /// rank's set-up as bad input, RANK:step:N throws on that rank before step N. Unset: none.
 struct InjectedFault {
@@ -280,12 +320,30 @@ int runMain(const RunOptions &options, const char *argv0) {
       for (const auto &set : options.sets)
         if (set.rfind("run.", 0) != 0)
           throw ConfigError("--set " + set + ": on a restart only run.* settings may change (the state is fixed)");
-      const long long n = checkpoint.integer("run/cases");
+      // The entries the run folder is found by, each checked here: a damaged or foreign
+      // checkpoint is bad input.
+      long long n = 0;
+      try {
+        n = checkpoint.integer("run/cases");
+        if (n < 1 || n > 64)
+          throw std::runtime_error("run/cases = " + std::to_string(n) + " (allowed: 1 to 64)");
+        if (checkpoint.i("engine/counters").empty())
+          throw std::runtime_error("engine/counters is empty");
+        for (long long k = 0; k < n; ++k)
+          for (const char *name : {"folder", "case"})
+            (void)checkpoint.s("case" + std::to_string(k) + "/" + name);
+        (void)checkpoint.scalar("run/wall_time_s");
+      } catch (const std::exception &e) {
+        throw ConfigError(file.string() + ": " + e.what());
+      }
       for (long long k = 0; k < n; ++k) {
         auto c = std::make_unique<CaseRun>();
         const std::string key = "case" + std::to_string(k) + "/";
         c->relDir = checkpoint.s(key + "folder");
         c->casePath = checkpoint.s(key + "case");
+        if (c->relDir.is_absolute() || c->relDir.string().find("..") != std::string::npos)
+          throw ConfigError(file.string() + ": case" + std::to_string(k) + "/folder = '" + c->relDir.string() +
+                            "' is not a folder inside the run folder");
         const fs::path resolved = root / c->relDir / "case.resolved.toml";
         if (!fs::exists(resolved))
           throw ConfigError(resolved.string() + ": case file not found (needed to restart)");
@@ -343,6 +401,7 @@ int runMain(const RunOptions &options, const char *argv0) {
     Scene merged;
     SimParams params;
     try {
+      checkMemory(cases, comm);
       for (size_t ci = 0; ci < cases.size(); ++ci) {
         CaseRun &c = *cases[ci];
         c.scene = buildScene(c.config);
@@ -563,23 +622,32 @@ int runMain(const RunOptions &options, const char *argv0) {
         for (size_t k = 0; k < cases.size(); ++k) {
           CaseRun &c = *cases[k];
           const std::string key = "case" + std::to_string(k) + "/";
-          auto vec = [&](const std::string &name) {
+          // Every case entry of the size this case has (a damaged file is refused, not indexed).
+          auto sized = [&](const std::string &name, size_t n) -> const std::vector<double> & {
             const auto &v = checkpoint.d(key + name);
+            if (v.size() != n)
+              throw std::runtime_error("checkpoint entry " + key + name + " has " + std::to_string(v.size()) +
+                                       " values, expected " + std::to_string(n));
+            return v;
+          };
+          const size_t dof = size_t(c.structure->q().size());
+          auto vec = [&](const std::string &name) {
+            const auto &v = sized(name, dof);
             return Eigen::Map<const Eigen::VectorXd>(v.data(), Eigen::Index(v.size())).eval();
           };
           c.structure->restore(vec("structure_q"), vec("structure_v"), vec("structure_a"));
-          c.peakWallForce = checkpoint.d(key + "peak_wall_force");
+          c.peakWallForce = sized("peak_wall_force", size_t(c.nWalls()));
           if (checkpoint.doubles.count(key + "step_max_force")) // (absent from earlier checkpoints)
-            c.stepMaxForce = checkpoint.d(key + "step_max_force");
-          c.peakSphereForce = checkpoint.d(key + "peak_sphere_force");
-          c.wallForceSum = checkpoint.d(key + "wall_force_sum");
+            c.stepMaxForce = sized("step_max_force", 2);
+          c.peakSphereForce = sized("peak_sphere_force", size_t(c.nSpheres()));
+          c.wallForceSum = sized("wall_force_sum", size_t(3 * c.nWalls()));
           c.wallForceSteps = checkpoint.integer(key + "wall_force_steps");
           c.stepsDone = checkpoint.integer(key + "steps_done");
           c.done = c.stepsDone >= c.totalSteps || (c.config.bending.present && c.bendingTest->failed());
           if (c.done && batch)
             sim.freeze(c.firstParticle, c.idEnd()); // (a checkpoint of an earlier version holds it unfrozen)
         }
-      } catch (const std::runtime_error &e) {
+      } catch (const std::exception &e) { // a damaged entry: runtime_error, or out_of_range of an empty one
         stageStatus = kExitBadInput;
         stageMessage = (root / "checkpoint.h5").string() + ": " + e.what();
       }

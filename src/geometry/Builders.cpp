@@ -438,6 +438,22 @@ double floatingCentreDepth(double r, int layers, double D, double ratio) {
   return floatingDepth(spheres, ratio);
 }
 
+double estimatedParticles(const CaseConfig &c) {
+  const double D = c.ice.diameter;
+  double n = double(c.spheres.size());
+  if (c.plate.present) {
+    const double rowSpacing = c.plate.packing == "hex" ? D * std::sqrt(3.0) / 2.0 : D;
+    const double perArea = c.plate.packing == "random" ? 1.0 / (M_PI * 0.25 * 0.81 * D * D) : 1.0;
+    n += c.plate.packing == "random"
+             ? perArea * (c.plate.length + D) * (c.plate.width + D)
+             : (std::floor(c.plate.length / D) + 1.0) * (std::floor(c.plate.width / rowSpacing) + 1.0) * c.plate.layers;
+  }
+  if (c.beam.present)
+    n += (c.beam.length / D + 1.0) * (c.beam.width / D + 1.0) * (c.beam.height / D + 1.0) *
+         (c.beam.packing == "random" ? 2.0 : 1.0);
+  return n;
+}
+
 Scene buildScene(const CaseConfig &config) {
   Scene scene;
   if (config.plate.present) {

@@ -54,6 +54,11 @@ double floatingDepth(const std::vector<std::pair<double, double>> &spheres, doub
 /// \brief The scene of a case: plate, spheres and walls.
 Scene buildScene(const CaseConfig &config);
 
+/// \brief The particles buildScene would make for `config`, computed in floating point from the
+/// extents alone (an upper bound for the random packings), so that a case too large for the
+/// memory is refused before anything is built.
+double estimatedParticles(const CaseConfig &config);
+
 /// \brief The laws and numerical settings of a case (time step included); throws ConfigError for
 /// a given dt above the stable bound.
 SimParams buildParams(const CaseConfig &config, const Scene &scene, TimeStepBound *bound = nullptr);

@@ -73,6 +73,7 @@ void LoadsFile::flush() {
 }
 
 std::vector<double> readLoadColumn(const std::string &path, const std::string &name) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors are reported as exceptions, not printed
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0)
     throw std::runtime_error("cannot open " + path + " as HDF5");
@@ -82,19 +83,28 @@ std::vector<double> readLoadColumn(const std::string &path, const std::string &n
     throw std::runtime_error(path + " has no dataset " + full);
   }
   const hid_t ds = H5Dopen2(file, full.c_str(), H5P_DEFAULT);
-  const hid_t space = H5Dget_space(ds);
+  const hid_t space = ds < 0 ? -1 : H5Dget_space(ds);
+  const hid_t type = ds < 0 ? -1 : H5Dget_type(ds);
   hsize_t n = 0;
-  H5Sget_simple_extent_dims(space, &n, nullptr);
-  std::vector<double> out(n);
-  if (n > 0)
-    H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
-  H5Sclose(space);
-  H5Dclose(ds);
+  const bool shaped = space >= 0 && H5Sget_simple_extent_ndims(space) == 1 &&
+                      H5Sget_simple_extent_dims(space, &n, nullptr) == 1 && n < (hsize_t(1) << 34) && type >= 0 &&
+                      (H5Tget_class(type) == H5T_FLOAT || H5Tget_class(type) == H5T_INTEGER);
+  std::vector<double> out(shaped ? n : 0);
+  const herr_t status = shaped && n > 0 ? H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) : 0;
+  if (type >= 0)
+    H5Tclose(type);
+  if (space >= 0)
+    H5Sclose(space);
+  if (ds >= 0)
+    H5Dclose(ds);
   H5Fclose(file);
+  if (!shaped || status < 0)
+    throw std::runtime_error(path + ": " + full + " is not a readable 1-D array of numbers");
   return out;
 }
 
 std::vector<std::string> loadColumnNames(const std::string &path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0)
     throw std::runtime_error("cannot open " + path + " as HDF5");
@@ -104,8 +114,10 @@ std::vector<std::string> loadColumnNames(const std::string &path) {
     H5G_info_t info;
     H5Gget_info(group, &info);
     for (hsize_t k = 0; k < info.nlinks; ++k) {
-      char buf[256];
-      H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT);
+      char buf[256] = {0};
+      if (H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, k, buf, sizeof buf, H5P_DEFAULT) < 0)
+        break;
+      buf[sizeof buf - 1] = '\0';
       names.push_back(buf);
     }
     H5Gclose(group);

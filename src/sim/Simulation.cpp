@@ -12,7 +12,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 
 namespace icedem {
 
@@ -369,13 +371,67 @@ void Simulation::saveState(CheckpointData &out, const std::string &prefix) const
   out.ints[p + "wall_external_motion"] = external;
 }
 
+namespace {
+/// A checkpoint's arrays as the engine will index them: every index and count within its range,
+/// every id once, every flag a known one, positions, velocities and sizes finite and sizes
+/// positive. A damaged or foreign file is refused here (std::runtime_error naming the entry)
+/// instead of sending a kernel out of its arrays.
+void checkStateEntries(const CheckpointData &in, const std::string &p, long long n, long long bondCap,
+                       long long contactCap) {
+  auto fail = [&](const std::string &name, const std::string &what) {
+    throw std::runtime_error("checkpoint entry " + p + name + ": " + what + " (a damaged file, or another case?)");
+  };
+  auto ints = [&](const char *name, long long lo, long long hi, size_t count) {
+    const auto &v = in.i(p + name);
+    if (v.size() != count)
+      fail(name, std::to_string(v.size()) + " values, expected " + std::to_string(count));
+    for (long long x : v)
+      if (x < lo || x >= hi)
+        fail(name, "value " + std::to_string(x) + " outside [" + std::to_string(lo) + ", " + std::to_string(hi) + ")");
+  };
+  auto finite = [&](const char *name, size_t count, bool positive) {
+    const auto &v = in.d(p + name);
+    if (v.size() != count)
+      fail(name, std::to_string(v.size()) + " values, expected " + std::to_string(count));
+    for (double x : v)
+      if (!std::isfinite(x) || (positive && !(x > 0.0)))
+        fail(name, positive ? "a value not finite and positive" : "a value not finite");
+  };
+  const size_t un = size_t(n);
+  ints("id", 0, n, un);
+  std::vector<char> seen(un, 0);
+  for (long long id : in.i(p + "id")) {
+    if (seen[size_t(id)])
+      fail("id", "id " + std::to_string(id) + " twice");
+    seen[size_t(id)] = 1;
+  }
+  ints("flags", 0, 4, un);
+  ints("bond_partner", -1, n, un * size_t(bondCap));
+  ints("contact_count", 0, contactCap + 1, un);
+  ints("contact_partner", -1, n, un * size_t(contactCap));
+  ints("contact_partner_id", -1, n, un * size_t(contactCap));
+  for (const char *name : {"x", "v", "w", "x_ref"})
+    finite(name, 3 * un, false);
+  for (const char *name : {"radius", "mass", "inertia"})
+    finite(name, un, true);
+}
+} // namespace
+
 void Simulation::loadState(const CheckpointData &in, const std::string &prefix) {
   const std::string p = prefix + "/";
   const auto &sizes = in.i(p + "sizes");
   if (sizes.size() != 4 || sizes[0] != nGlobal_ || sizes[3] != nWalls_)
-    throw std::runtime_error("checkpoint: it holds " + std::to_string(sizes.at(0)) + " particles and " +
-                             std::to_string(sizes.at(3)) + " walls; this case has " + std::to_string(nGlobal_) +
-                             " and " + std::to_string(nWalls_));
+    throw std::runtime_error("checkpoint: it holds " + std::to_string(sizes.size() > 0 ? sizes[0] : -1) +
+                             " particles and " + std::to_string(sizes.size() > 3 ? sizes[3] : -1) +
+                             " walls; this case has " + std::to_string(nGlobal_) + " and " + std::to_string(nWalls_));
+  if (sizes[1] < 1 || sizes[1] > 1024 || sizes[2] < 1 || sizes[2] > 65536)
+    throw std::runtime_error("checkpoint: bond and contact row capacities " + std::to_string(sizes[1]) + " and " +
+                             std::to_string(sizes[2]) + " out of range");
+  checkStateEntries(in, p, nGlobal_, sizes[1], sizes[2]);
+  if (in.d(p + "scalars").size() < 2 || in.i(p + "counters").size() < 5 ||
+      in.d(p + "wall_force").size() != size_t(3 * nWalls_) || in.d(p + "wall_motion").size() != size_t(6 * nWalls_) ||
+      in.i(p + "wall_external_motion").size() != size_t(nWalls_))
+    throw std::runtime_error("checkpoint: engine scalars, counters or wall entries of the wrong size");
   if (distributed()) {
     loadDistributed(in, p, int(sizes[1]), int(sizes[2]));
   } else {
@@ -445,6 +501,32 @@ double Simulation::meanContactCandidates() const {
       "icedem::count_candidates", RangePolicy(0, particles_.n),
       KOKKOS_LAMBDA(const int i, long long &sum) { sum += count(i) < cap ? count(i) : cap; }, total);
   return double(total) / double(particles_.n);
+}
+
+long long Simulation::hostBytesFree() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  long long kb = -1;
+  std::string unit;
+  while (in >> key) {
+    if (key == "MemAvailable:") {
+      in >> kb;
+      return kb * 1024;
+    }
+    std::getline(in, unit);
+  }
+  return -1;
+}
+
+long long Simulation::deviceBytesFree() {
+#if defined(KOKKOS_ENABLE_CUDA)
+  size_t freeBytes = 0, totalBytes = 0;
+  if (cudaMemGetInfo(&freeBytes, &totalBytes) != cudaSuccess)
+    return -1;
+  return (long long)freeBytes;
+#else
+  return hostBytesFree();
+#endif
 }
 
 long long Simulation::deviceBytesInUse() {

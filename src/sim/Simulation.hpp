@@ -131,6 +131,11 @@ public:
   int bondCapacity() const { return bonds_.capacity; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
   static long long deviceBytesInUse();
+  /// Memory free for the simulation's arrays: the device's (cudaMemGetInfo) on CUDA, the host's
+  /// available memory (MemAvailable of /proc/meminfo) otherwise; -1 where unknown.
+  static long long deviceBytesFree();
+  /// Host memory available (MemAvailable), -1 where unknown.
+  static long long hostBytesFree();
 
   KernelTimers &timers() { return timers_; }
   const ParticleState &particles() const { return particles_; }
