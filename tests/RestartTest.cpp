@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <filesystem>
 #include <string>
@@ -120,5 +121,63 @@ TEST(Restart, WallLimitStopsWithACheckpoint) {
   const std::string s = readFile(out / "summary.json");
   EXPECT_NE(s.find("\"interrupted\""), std::string::npos);
   EXPECT_LT(jsonNumber(s, "simulated_time_s"), 5.0);
+  fs::remove_all(out);
+}
+
+// Soak: a breaking-ice run stopped by SIGTERM at random moments several times in a row, restarted
+// each time, ends in the state of the run made in one go, bit for bit (every engine array, the
+// structure, the load statistics). The stops fall at steps set by the wall clock (delays drawn
+// from a fixed seed), so each repetition interrupts it elsewhere.
+TEST(Restart, SoakOfRandomSigtermsEndsAsTheUninterruptedRun) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_soak_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink + " --set run.end_time=0.15";
+  ASSERT_TRUE(runQuiet(hsva, out / "whole"));
+  std::srand(unsigned(::getpid()));
+  int stops = 0;
+  for (int attempt = 0; attempt < 4; ++attempt) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      const std::string args = attempt == 0 ? icedemBinary() + " run " + hsva + " -q -o " + (out / "soak").string()
+                                            : icedemBinary() + " run --restart " + (out / "soak").string() + " -q";
+      execl("/bin/sh", "sh", "-c", ("exec " + args + " > /dev/null 2>&1").c_str(), (char *)nullptr);
+      _exit(127);
+    }
+    // (at least 1 s: past the set-up, where the signal handlers are not yet installed)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000 + std::rand() % 1200));
+    kill(pid, SIGTERM);
+    int raw = 0;
+    waitpid(pid, &raw, 0);
+    ASSERT_TRUE(WIFEXITED(raw));
+    const int status = WEXITSTATUS(raw);
+    ASSERT_TRUE(status == 4 || status == 0) << "status " << status;
+    if (status == 0)
+      break; // it finished before the signal
+    ++stops;
+  }
+  // The rest of the run, uninterrupted (a no-op if the last part completed).
+  const std::string cmd = icedemBinary() + " run --restart " + (out / "soak").string() + " -q > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const auto a = icedem::readCheckpoint((out / "whole" / "checkpoint.h5").string());
+  const auto b = icedem::readCheckpoint((out / "soak" / "checkpoint.h5").string());
+  int compared = 0;
+  for (const auto &[name, v] : a.doubles)
+    if (name.rfind("engine/", 0) == 0) {
+      EXPECT_TRUE(v == b.d(name)) << name << " differs";
+      ++compared;
+    }
+  for (const auto &[name, v] : a.ints)
+    if (name.rfind("engine/", 0) == 0) {
+      EXPECT_TRUE(v == b.i(name)) << name << " differs";
+      ++compared;
+    }
+  EXPECT_TRUE(a.b("engine/bond_intact") == b.b("engine/bond_intact"));
+  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  const std::string sw = readFile(out / "whole" / "summary.json"), ss = readFile(out / "soak" / "summary.json");
+  for (const char *key : {"steps", "bonds_intact", "F0_N", "mean_N", "Fx_step_max_N"})
+    EXPECT_EQ(jsonNumber(ss, key), jsonNumber(sw, key)) << key;
+  std::printf("soak: stopped %d times by SIGTERM, restarted each time; %d engine arrays equal bit for bit\n", stops,
+              compared);
   fs::remove_all(out);
 }

@@ -832,7 +832,20 @@ int runMain(const RunOptions &options, const char *argv0) {
       if (fault.atStep(comm.rank(), sim.steps()))
         throw std::runtime_error("ICEDEM_TEST_FAULT: a fault injected before step " + std::to_string(sim.steps()) +
                                  " on rank " + std::to_string(comm.rank()));
-      sim.step();
+      try {
+        sim.step();
+      } catch (const UnstableRun &e) {
+        if (comm.distributed()) { // found on this rank's particles: end every rank at once
+          std::cerr << "icedem: run stopped: (rank " << comm.rank() << ") " << e.what() << "\n" << std::flush;
+          comm.abort(kExitUnstable);
+        }
+        for (auto &c : cases)
+          if (!c->done)
+            c->failure = std::string(e.what()) + "; the time step " + std::to_string(params.dt) +
+                         " s is likely too large for the stiffness, or the input is degenerate";
+        stop = true;
+        break;
+      }
       particleSteps += active;
       std::vector<CaseRun *> snapshotsDue;
       bool allDone = true;

@@ -440,6 +440,23 @@ void checkCrossFields(const CaseConfig &c) {
   if (c.plate.present && c.plate.packing == "random" && c.plate.layers != 1)
     throw ConfigError(f + ": plate.packing = \"random\" builds one layer of particles; plate.layers = " +
                       std::to_string(c.plate.layers) + " (allowed: 1)");
+  // Nothing may start faster than run.max_speed: the run would stop at its first record.
+  auto speed = [](const Array3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
+  auto checkSpeed = [&](const std::string &key, const Array3 &v) {
+    if (!(speed(v) < c.run.maxSpeed))
+      throw ConfigError(f + ": " + key + " has a speed of " + std::to_string(speed(v)) +
+                        " m/s; allowed: below run.max_speed = " + std::to_string(c.run.maxSpeed) + " m/s");
+  };
+  if (c.plate.present)
+    checkSpeed("plate.drive_velocity", c.plate.driveVelocity);
+  if (c.structure.present)
+    checkSpeed("structure.velocity", c.structure.velocity);
+  if (c.water.present)
+    checkSpeed("water.current", c.water.current);
+  for (size_t k = 0; k < c.spheres.size(); ++k)
+    checkSpeed("sphere[" + std::to_string(k) + "].velocity", c.spheres[k].velocity);
+  for (const auto &w : c.walls)
+    checkSpeed("wall '" + w.name + "' velocity", w.velocity);
   if (c.plate.floating && !c.water.present)
     throw ConfigError(f + ": plate.floating = true needs a [water] table");
   if (c.structure.present && c.structure.shape == "profile") {

@@ -150,13 +150,21 @@ void Simulation::rebuildContacts(bool sort) {
   }
   CellGrid grid;
   double size = 2.0 * rMax_ + params_.skin;
+  for (int d = 0; d < 3; ++d)
+    if (n > 0 && !(std::isfinite(lo[d]) && std::isfinite(hi[d]) && hi[d] - lo[d] < 1e12))
+      throw UnstableRun("step " + std::to_string(steps_) + ": particles spread over " + std::to_string(hi[d] - lo[d]) +
+                        " m along axis " + std::to_string(d) + " (non-finite or runaway positions)");
   long long cells = 0;
   const long long cellLimit = std::max<long long>(8LL * n, 4096);
   for (;;) {
     long long dims[3];
-    for (int d = 0; d < 3; ++d)
-      dims[d] = (long long)std::floor((hi[d] - lo[d]) / size) + 1;
-    cells = dims[0] * dims[1] * dims[2];
+    double product = 1.0;
+    for (int d = 0; d < 3; ++d) {
+      const double cellsAlong = std::floor((hi[d] - lo[d]) / size) + 1.0;
+      product *= cellsAlong;
+      dims[d] = cellsAlong < 1e9 ? (long long)cellsAlong : (long long)1e9;
+    }
+    cells = product <= double(cellLimit) ? dims[0] * dims[1] * dims[2] : cellLimit + 1;
     if (cells <= cellLimit) {
       grid.nx = int(dims[0]);
       grid.ny = int(dims[1]);

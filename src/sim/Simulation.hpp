@@ -9,6 +9,7 @@
 #include "Scene.hpp"
 
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,12 @@ public:
 
 private:
   std::map<std::string, double> seconds_;
+};
+
+/// \brief A run that has gone unstable inside a step (positions non-finite or spread beyond any
+/// cell grid): the run stops as unstable (exit status 3).
+struct UnstableRun : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 class Simulation {
