@@ -31,7 +31,6 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 # toml++ is used header-only, so the binary does not depend on its shared library.
 find_path(TOMLPP_INCLUDE_DIR toml++/toml.h REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(fmt REQUIRED)
 
 # Files that include toml++ or CLI11 and no Kokkos header: compiled by the host compiler.
 function(icedem_host_only)

@@ -72,7 +72,7 @@ inline void computeBondForces(const ParticleState &ps, const BondState &bs, cons
 /// \brief Number of intact bond rows (each bond counts twice) (kernel "icedem::count_bonds").
 /// \brief Intact bond rows of the particles with id in [idBegin, idEnd) (each bond counts twice).
 inline long long countIntactBondRows(const ParticleState &ps, const BondState &bs, int idBegin = 0,
-                                     int idEnd = 2147483647) {
+                                     int idEnd = kAllIds) {
   const int cap = bs.capacity;
   long long total = 0;
   Kokkos::parallel_reduce(

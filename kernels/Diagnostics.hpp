@@ -62,7 +62,7 @@ struct DiagnosticsKernel {
 };
 
 /// \brief Diagnostics of the particles with id in [idBegin, idEnd) (all by default).
-inline Diagnostics computeDiagnostics(const ParticleState &ps, int idBegin = 0, int idEnd = 2147483647) {
+inline Diagnostics computeDiagnostics(const ParticleState &ps, int idBegin = 0, int idEnd = kAllIds) {
   double r[11];
   Kokkos::parallel_reduce("icedem::diagnostics", RangePolicy(0, ps.nOwned), DiagnosticsKernel{11, ps, idBegin, idEnd},
                           r);

@@ -10,6 +10,9 @@ using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
+/// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
+constexpr int kAllIds = 2147483647;
+
 /// \brief A plain 3-vector with the arithmetic that the force laws need.
 struct Vec3 {
   double x = 0.0, y = 0.0, z = 0.0;

@@ -40,6 +40,23 @@ struct PlateMeasure {
   int particles = 0;
 };
 
+/// A floating sheet of 0.1 m spheres (K_n 3e6 N/m, K_s / K_n = 0.5) on fresh water, its bonds and
+/// the water damping its ringing (bond damping ratio 0.3, drag coefficient 2).
+CaseConfig floatingSheet(const std::string &packing) {
+  CaseConfig c;
+  c.ice.diameter = 0.1;
+  c.ice.kn = 3.0e6;
+  c.ice.ksRatio = 0.5;
+  c.bond.dampingRatio = 0.3;
+  c.water.present = true;
+  c.water.density = 1000.0;
+  c.water.drag = 2.0;
+  c.plate.present = true;
+  c.plate.packing = packing;
+  c.plate.floating = true;
+  return c;
+}
+
 /// Rigidity of the sheet's lattice (see the file comment) from the built scene's bonds.
 double latticeRigidity(const std::string &packing, const Scene &s, const SimParams &p, double area) {
   const BondSection sec = bondSection(p.bond, s.particles[0].radius, s.particles[0].radius);
@@ -61,18 +78,8 @@ double latticeRigidity(const std::string &packing, const Scene &s, const SimPara
 PlateMeasure pointLoadOnFloatingSheet(const std::string &packing) {
   // A sheet of 0.1 m spheres whose characteristic length is about 8 diameters: K_n = 3e6 N/m
   // gives the hexagonal lattice D = 3.25 kN m and l = 0.81 m on fresh water.
-  CaseConfig c;
-  c.ice.diameter = 0.1;
-  c.ice.kn = 3.0e6;
-  c.ice.ksRatio = 0.5;
+  CaseConfig c = floatingSheet(packing);
   c.bond.sigmaBMax = 1e12; // no bond may break: the plate is elastic
-  c.bond.dampingRatio = 0.3;
-  c.water.present = true;
-  c.water.density = 1000.0;
-  c.water.drag = 2.0;
-  c.plate.present = true;
-  c.plate.packing = packing;
-  c.plate.floating = true;
   const double r = 0.5 * c.ice.diameter;
   // First pass on a small sheet for D and k, then the sheet 8 l wide.
   PlateMeasure m;
@@ -197,19 +204,9 @@ struct EdgeBreak {
 };
 
 EdgeBreak edgeLoadedStrip(const std::string &packing) {
-  CaseConfig c;
-  c.ice.diameter = 0.1;
-  c.ice.kn = 3.0e6;
-  c.ice.ksRatio = 0.5;
+  CaseConfig c = floatingSheet(packing);
   c.bond.sigmaBMax = 1430.0; // Pa: the strip breaks at an edge deflection of about 3 mm
-  c.bond.dampingRatio = 0.3;
-  c.water.present = true;
-  c.water.density = 1000.0;
-  c.water.drag = 2.0;
-  c.plate.present = true;
-  c.plate.packing = packing;
-  c.plate.floating = true;
-  c.plate.length = 3.2; // four characteristic lengths
+  c.plate.length = 3.2;      // four characteristic lengths
   c.plate.width = 0.4;
   const double r = 0.5 * c.ice.diameter, a = c.ice.diameter;
   Scene probe = buildScene(c);

@@ -21,19 +21,12 @@ namespace {
 // The HSVA cone breaking a small sheet: bonds break and contacts form in both halves.
 const std::string kShrink = " --set plate.length=0.6 --set plate.width=0.8 --set structure.position=[0.906,0.4,0.0]"
                             " --set run.snapshot_interval=0.01";
-} // namespace
 
-TEST(Restart, SplitRunIsBitIdentical) {
-  const fs::path out = fs::temp_directory_path() / ("icedem_restart_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink;
-  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.06", out / "whole"));
-  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.03", out / "split"));
-  const std::string cmd =
-      icedemBinary() + " run --restart " + (out / "split").string() + " --set run.end_time=0.06 -q > /dev/null 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const auto a = icedem::readCheckpoint((out / "whole" / "checkpoint.h5").string());
-  const auto b = icedem::readCheckpoint((out / "split" / "checkpoint.h5").string());
+/// Every engine array and the structure state of two checkpoints equal bit for bit; returns how
+/// many engine arrays were compared.
+int expectSameState(const fs::path &fileA, const fs::path &fileB) {
+  const auto a = icedem::readCheckpoint(fileA.string());
+  const auto b = icedem::readCheckpoint(fileB.string());
   int compared = 0;
   for (const auto &[name, v] : a.doubles)
     if (name.rfind("engine/", 0) == 0) {
@@ -48,6 +41,20 @@ TEST(Restart, SplitRunIsBitIdentical) {
   EXPECT_TRUE(a.b("engine/bond_intact") == b.b("engine/bond_intact"));
   EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
   EXPECT_EQ(a.d("case0/structure_v"), b.d("case0/structure_v"));
+  return compared;
+}
+} // namespace
+
+TEST(Restart, SplitRunIsBitIdentical) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_restart_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink;
+  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.06", out / "whole"));
+  ASSERT_TRUE(runQuiet(hsva + " --set run.end_time=0.03", out / "split"));
+  const std::string cmd =
+      icedemBinary() + " run --restart " + (out / "split").string() + " --set run.end_time=0.06 -q > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const int compared = expectSameState(out / "whole" / "checkpoint.h5", out / "split" / "checkpoint.h5");
   EXPECT_GE(compared, 25);
   // Bonds broke in the second half, so the halves did real work.
   const std::string s = readFile(out / "split" / "summary.json");
@@ -159,21 +166,7 @@ TEST(Restart, SoakOfRandomSigtermsEndsAsTheUninterruptedRun) {
   // The rest of the run, uninterrupted (a no-op if the last part completed).
   const std::string cmd = icedemBinary() + " run --restart " + (out / "soak").string() + " -q > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
-  const auto a = icedem::readCheckpoint((out / "whole" / "checkpoint.h5").string());
-  const auto b = icedem::readCheckpoint((out / "soak" / "checkpoint.h5").string());
-  int compared = 0;
-  for (const auto &[name, v] : a.doubles)
-    if (name.rfind("engine/", 0) == 0) {
-      EXPECT_TRUE(v == b.d(name)) << name << " differs";
-      ++compared;
-    }
-  for (const auto &[name, v] : a.ints)
-    if (name.rfind("engine/", 0) == 0) {
-      EXPECT_TRUE(v == b.i(name)) << name << " differs";
-      ++compared;
-    }
-  EXPECT_TRUE(a.b("engine/bond_intact") == b.b("engine/bond_intact"));
-  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  const int compared = expectSameState(out / "whole" / "checkpoint.h5", out / "soak" / "checkpoint.h5");
   const std::string sw = readFile(out / "whole" / "summary.json"), ss = readFile(out / "soak" / "summary.json");
   for (const char *key : {"steps", "bonds_intact", "F0_N", "mean_N", "Fx_step_max_N"})
     EXPECT_EQ(jsonNumber(ss, key), jsonNumber(sw, key)) << key;

@@ -8,15 +8,21 @@ run.end_time); values are TOML (numbers, "strings", [arrays], true/false). A key
 lacks is added to its table. The variant keeps the base's title with the changes appended, so
 that a batch of variants names each one; comments are not kept. Needs Python 3.11 (tomllib).
 """
+import math
 import sys
 import tomllib
 
 
 def toml_value(v):
+    """A Python value as TOML (also NaN, infinities and inline tables, for tools/fuzz.py)."""
     if isinstance(v, bool):
         return "true" if v else "false"
+    if isinstance(v, float) and (math.isnan(v) or math.isinf(v)):
+        return "nan" if math.isnan(v) else ("inf" if v > 0 else "-inf")
     if isinstance(v, (int, float)):
         return repr(v)
+    if isinstance(v, dict):
+        return "{" + ", ".join(f"{k} = {toml_value(x)}" for k, x in v.items()) + "}"
     if isinstance(v, str):
         return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
     if isinstance(v, list):

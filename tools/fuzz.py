@@ -21,7 +21,6 @@ Needs h5py (Debian's python3-h5py).
 """
 import argparse
 import concurrent.futures
-import math
 import os
 import pathlib
 import random
@@ -33,42 +32,10 @@ import tomllib
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+from case_variant import dump  # noqa: E402  (the TOML writer of case variants)
 WALL_LIMIT = 20  # s given to every run (--wall-limit); a run past LIMIT is a hang
 LIMIT = 90
-
-
-def toml_value(v):
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        if math.isnan(v):
-            return "nan"
-        if math.isinf(v):
-            return "inf" if v > 0 else "-inf"
-        return repr(v)
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(toml_value(x) for x in v) + "]"
-    if isinstance(v, dict):
-        return "{" + ", ".join(f"{k} = {toml_value(x)}" for k, x in v.items()) + "}"
-    raise ValueError(v)
-
-
-def dump(doc):
-    lines = [f"{k} = {toml_value(v)}" for k, v in doc.items() if not isinstance(v, (dict, list))
-             or (isinstance(v, list) and not (v and all(isinstance(x, dict) for x in v)))]
-    for k, v in doc.items():
-        if isinstance(v, dict):
-            lines.append(f"[{k}]")
-            lines += [f"{kk} = {toml_value(vv)}" for kk, vv in v.items()]
-        elif isinstance(v, list) and v and all(isinstance(x, dict) for x in v):
-            for item in v:
-                lines.append(f"[[{k}]]")
-                lines += [f"{kk} = {toml_value(vv)}" for kk, vv in item.items()]
-    return "\n".join(lines) + "\n"
 
 
 def shrink(doc):

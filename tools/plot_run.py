@@ -113,17 +113,33 @@ def last_snapshot(run):
     return snap
 
 
+def cell_area(run, radius):
+    """The sheet's area per particle: its lattice cell (square 4 r^2, hexagonal 2 sqrt(3) r^2), or
+    for the random plate pi r^2 over its area fraction, from the run's case.resolved.toml."""
+    packing = "cubic"
+    resolved = run / "case.resolved.toml"
+    if resolved.exists():
+        import tomllib
+
+        packing = tomllib.loads(resolved.read_text()).get("plate", {}).get("packing", "cubic")
+    if packing == "hex":
+        return 2.0 * np.sqrt(3.0) * radius**2
+    if packing == "random":
+        return np.pi * radius**2 / 0.80
+    return 4.0 * radius**2
+
+
 def plot_broken_pieces(run):
     """Sizes of the broken pieces at the last snapshot (the paper's "size of broken blocks"): every
     fragment but the largest (the sheet) with two particles or more; a piece's area is its
-    particles' hexagonal cells (2 sqrt(3) r^2 each), its size the side of the square of that area.
+    particles' lattice cells (cell_area), its size the side of the square of that area.
     Writes broken_pieces.png and broken_pieces.csv."""
     snap = last_snapshot(run)
     if snap is None:
         return
     radius, time = snap["radius"], snap["time"]
     inverse, counts = snap["fragment_index"], snap["fragment_size"]
-    area = np.bincount(inverse, weights=2.0 * np.sqrt(3.0) * radius**2)
+    area = np.bincount(inverse, weights=cell_area(run, radius))
     order = np.argsort(counts)[::-1]
     pieces = [k for k in order[1:] if counts[k] >= 2]
     with open(run / "broken_pieces.csv", "w") as out:

@@ -22,7 +22,7 @@ struct Wall {
   int profilePoints = 0;
   double profileR[kMaxProfilePoints] = {};
   double profileZ[kMaxProfilePoints] = {};
-  int idBegin = 0, idEnd = 2147483647; ///< the wall touches only particles with id in [idBegin, idEnd)
+  int idBegin = 0, idEnd = kAllIds; ///< the wall touches only particles with id in [idBegin, idEnd)
   /// Bounding cylinder of a surface of revolution (radius, axial range), for a quick rejection;
   /// boundRadius < 0: none. Set by setRevolutionBounds.
   double boundRadius = -1.0, boundLo = 0.0, boundHi = 0.0;

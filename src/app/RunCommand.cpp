@@ -286,6 +286,23 @@ int agreeOnStage(const Comm &comm, int status, std::string message) {
   return agreed;
 }
 
+/// Runs one set-up stage on every rank and agrees on its outcome (agreeOnStage): bad input
+/// (ConfigError) is status 2, any other error status 1; 0 when every rank got through it.
+template <class F> int runStage(const Comm &comm, F &&body) {
+  int status = kExitOk;
+  std::string message;
+  try {
+    body();
+  } catch (const ConfigError &e) {
+    status = kExitBadInput;
+    message = e.what();
+  } catch (const std::exception &e) {
+    status = kExitError;
+    message = e.what();
+  }
+  return agreeOnStage(comm, status, message);
+}
+
 int runMain(const RunOptions &options, const char *argv0) {
   // --wall-limit counts from here: the set-up (a random packing, reading a checkpoint) uses the
   // job slot's time too.
@@ -304,83 +321,76 @@ int runMain(const RunOptions &options, const char *argv0) {
   fs::path root; // the run folder: checkpoint.h5 and, for a batch, one folder per case
   int stageStatus = kExitOk;
   std::string stageMessage;
-  try {
-    if (restart) {
-      root = options.restartDir;
-      const fs::path file = root / "checkpoint.h5";
-      if (!fs::exists(file))
-        throw ConfigError(file.string() + ": no checkpoint to restart from");
-      try {
-        checkpoint = readCheckpoint(file.string());
-        if (checkpoint.s("run/format") != kCheckpointFormat)
-          throw std::runtime_error("not an icedem checkpoint of this version");
-      } catch (const std::runtime_error &e) {
-        throw ConfigError(file.string() + ": " + e.what());
-      }
-      for (const auto &set : options.sets)
-        if (set.rfind("run.", 0) != 0)
-          throw ConfigError("--set " + set + ": on a restart only run.* settings may change (the state is fixed)");
-      // The entries the run folder is found by, each checked here: a damaged or foreign
-      // checkpoint is bad input.
-      long long n = 0;
-      try {
-        n = checkpoint.integer("run/cases");
-        if (n < 1 || n > 64)
-          throw std::runtime_error("run/cases = " + std::to_string(n) + " (allowed: 1 to 64)");
-        if (checkpoint.i("engine/counters").empty())
-          throw std::runtime_error("engine/counters is empty");
-        for (long long k = 0; k < n; ++k)
-          for (const char *name : {"folder", "case"})
-            (void)checkpoint.s("case" + std::to_string(k) + "/" + name);
-        (void)checkpoint.scalar("run/wall_time_s");
-      } catch (const std::exception &e) {
-        throw ConfigError(file.string() + ": " + e.what());
-      }
-      for (long long k = 0; k < n; ++k) {
-        auto c = std::make_unique<CaseRun>();
-        const std::string key = "case" + std::to_string(k) + "/";
-        c->relDir = checkpoint.s(key + "folder");
-        c->casePath = checkpoint.s(key + "case");
-        if (c->relDir.is_absolute() || c->relDir.string().find("..") != std::string::npos)
-          throw ConfigError(file.string() + ": case" + std::to_string(k) + "/folder = '" + c->relDir.string() +
-                            "' is not a folder inside the run folder");
-        const fs::path resolved = root / c->relDir / "case.resolved.toml";
-        if (!fs::exists(resolved))
-          throw ConfigError(resolved.string() + ": case file not found (needed to restart)");
-        c->config = loadCase(resolved.string(), options.sets);
-        // The records up to the checkpoint are kept: read now, before loads.h5 is written anew.
-        const fs::path loadsPath = root / c->relDir / "loads.h5";
-        try {
-          for (const auto &name : loadColumnNames(loadsPath.string()))
-            c->recorded[name] = readLoadColumn(loadsPath.string(), name);
-        } catch (const std::runtime_error &e) {
-          throw ConfigError(loadsPath.string() + ": " + e.what() +
-                            " (the records before the checkpoint are needed to restart)");
+  if (const int agreed = runStage(comm, [&] {
+        if (restart) {
+          root = options.restartDir;
+          const fs::path file = root / "checkpoint.h5";
+          if (!fs::exists(file))
+            throw ConfigError(file.string() + ": no checkpoint to restart from");
+          try {
+            checkpoint = readCheckpoint(file.string());
+            if (checkpoint.s("run/format") != kCheckpointFormat)
+              throw std::runtime_error("not an icedem checkpoint of this version");
+          } catch (const std::runtime_error &e) {
+            throw ConfigError(file.string() + ": " + e.what());
+          }
+          for (const auto &set : options.sets)
+            if (set.rfind("run.", 0) != 0)
+              throw ConfigError("--set " + set + ": on a restart only run.* settings may change (the state is fixed)");
+          // The entries the run folder is found by, each checked here: a damaged or foreign
+          // checkpoint is bad input.
+          long long n = 0;
+          try {
+            n = checkpoint.integer("run/cases");
+            if (n < 1 || n > 64)
+              throw std::runtime_error("run/cases = " + std::to_string(n) + " (allowed: 1 to 64)");
+            if (checkpoint.i("engine/counters").empty())
+              throw std::runtime_error("engine/counters is empty");
+            for (long long k = 0; k < n; ++k)
+              for (const char *name : {"folder", "case"})
+                (void)checkpoint.s("case" + std::to_string(k) + "/" + name);
+            (void)checkpoint.scalar("run/wall_time_s");
+          } catch (const std::exception &e) {
+            throw ConfigError(file.string() + ": " + e.what());
+          }
+          for (long long k = 0; k < n; ++k) {
+            auto c = std::make_unique<CaseRun>();
+            const std::string key = "case" + std::to_string(k) + "/";
+            c->relDir = checkpoint.s(key + "folder");
+            c->casePath = checkpoint.s(key + "case");
+            if (c->relDir.is_absolute() || c->relDir.string().find("..") != std::string::npos)
+              throw ConfigError(file.string() + ": case" + std::to_string(k) + "/folder = '" + c->relDir.string() +
+                                "' is not a folder inside the run folder");
+            const fs::path resolved = root / c->relDir / "case.resolved.toml";
+            if (!fs::exists(resolved))
+              throw ConfigError(resolved.string() + ": case file not found (needed to restart)");
+            c->config = loadCase(resolved.string(), options.sets);
+            // The records up to the checkpoint are kept: read now, before loads.h5 is written anew.
+            const fs::path loadsPath = root / c->relDir / "loads.h5";
+            try {
+              for (const auto &name : loadColumnNames(loadsPath.string()))
+                c->recorded[name] = readLoadColumn(loadsPath.string(), name);
+            } catch (const std::runtime_error &e) {
+              throw ConfigError(loadsPath.string() + ": " + e.what() +
+                                " (the records before the checkpoint are needed to restart)");
+            }
+            cases.push_back(std::move(c));
+          }
+        } else {
+          if (options.casePaths.empty())
+            throw ConfigError("no case file given");
+          for (const auto &path : options.casePaths) {
+            if (!fs::exists(path))
+              throw ConfigError(path + ": case file not found");
+            auto c = std::make_unique<CaseRun>();
+            c->config = loadCase(path, options.sets);
+            c->casePath = path;
+            cases.push_back(std::move(c));
+          }
         }
-        cases.push_back(std::move(c));
-      }
-    } else {
-      if (options.casePaths.empty())
-        throw ConfigError("no case file given");
-      for (const auto &path : options.casePaths) {
-        if (!fs::exists(path))
-          throw ConfigError(path + ": case file not found");
-        auto c = std::make_unique<CaseRun>();
-        c->config = loadCase(path, options.sets);
-        c->casePath = path;
-        cases.push_back(std::move(c));
-      }
-    }
-    if (fault.atSetup(comm.rank()))
-      throw ConfigError("ICEDEM_TEST_FAULT: a fault injected at set-up on rank " + std::to_string(comm.rank()));
-  } catch (const ConfigError &e) {
-    stageStatus = kExitBadInput;
-    stageMessage = e.what();
-  } catch (const std::exception &e) {
-    stageStatus = kExitError;
-    stageMessage = e.what();
-  }
-  if (const int agreed = agreeOnStage(comm, stageStatus, stageMessage))
+        if (fault.atSetup(comm.rank()))
+          throw ConfigError("ICEDEM_TEST_FAULT: a fault injected at set-up on rank " + std::to_string(comm.rank()));
+      }))
     return agreed;
   const bool batch = cases.size() > 1;
   if (!restart) {
@@ -400,41 +410,34 @@ int runMain(const RunOptions &options, const char *argv0) {
     // apart that they never touch, and steps them together with the smallest time step.
     Scene merged;
     SimParams params;
-    try {
-      checkMemory(cases, comm);
-      for (size_t ci = 0; ci < cases.size(); ++ci) {
-        CaseRun &c = *cases[ci];
-        c.scene = buildScene(c.config);
-        c.params = buildParams(c.config, c.scene, &c.bound);
-        if (ci == 0) {
-          params = c.params;
-        } else {
-          if (physicsKey(c.params) != physicsKey(params))
-            throw ConfigError(c.casePath +
-                              ": a batch needs the same ice, contact, bond, water and run settings in "
-                              "every case (they differ from " +
-                              cases[0]->casePath + ")");
-          params.dt = std::min(params.dt, c.params.dt);
-          params.contactCapacity = std::max(params.contactCapacity, c.params.contactCapacity);
-        }
-        const Placement at = appendSideBySide(merged, c.scene, c.casePath, batch);
-        c.firstParticle = at.firstParticle;
-        c.nParticles = int(c.scene.particles.size());
-        c.firstWall = at.firstWall;
-        c.shiftY = at.shiftY;
-        merged.beamExtents = c.scene.beamExtents;
-      }
-      if (int(merged.walls.size()) > kMaxWalls)
-        throw ConfigError("the run has " + std::to_string(merged.walls.size()) + " walls; at most " +
-                          std::to_string(kMaxWalls) + " (fewer cases in one batch)");
-    } catch (const ConfigError &e) {
-      stageStatus = kExitBadInput;
-      stageMessage = e.what();
-    } catch (const std::exception &e) {
-      stageStatus = kExitError;
-      stageMessage = e.what();
-    }
-    if (const int agreed = agreeOnStage(comm, stageStatus, stageMessage))
+    if (const int agreed = runStage(comm, [&] {
+          checkMemory(cases, comm);
+          for (size_t ci = 0; ci < cases.size(); ++ci) {
+            CaseRun &c = *cases[ci];
+            c.scene = buildScene(c.config);
+            c.params = buildParams(c.config, c.scene, &c.bound);
+            if (ci == 0) {
+              params = c.params;
+            } else {
+              if (physicsKey(c.params) != physicsKey(params))
+                throw ConfigError(c.casePath +
+                                  ": a batch needs the same ice, contact, bond, water and run settings in "
+                                  "every case (they differ from " +
+                                  cases[0]->casePath + ")");
+              params.dt = std::min(params.dt, c.params.dt);
+              params.contactCapacity = std::max(params.contactCapacity, c.params.contactCapacity);
+            }
+            const Placement at = appendSideBySide(merged, c.scene, c.casePath, batch);
+            c.firstParticle = at.firstParticle;
+            c.nParticles = int(c.scene.particles.size());
+            c.firstWall = at.firstWall;
+            c.shiftY = at.shiftY;
+            merged.beamExtents = c.scene.beamExtents;
+          }
+          if (int(merged.walls.size()) > kMaxWalls)
+            throw ConfigError("the run has " + std::to_string(merged.walls.size()) + " walls; at most " +
+                              std::to_string(kMaxWalls) + " (fewer cases in one batch)");
+        }))
       return agreed;
     // From here on rank 0 writes in the run folder: every rank has read all it needs of it.
     for (auto &cp : cases) {

@@ -98,7 +98,7 @@ public:
   /// Force on each wall from the particles at the last step (3 per wall).
   const std::vector<double> &wallForces() const { return wallForce_; }
   /// Energies, momenta and the fastest particle of the whole run (reduced over the ranks).
-  Diagnostics diagnostics() const { return diagnostics(0, 2147483647); }
+  Diagnostics diagnostics() const { return diagnostics(0, kAllIds); }
   Diagnostics diagnostics(int idBegin, int idEnd) const;
   double potentialEnergy() const {
     return comm_->sum(computePotentialEnergy(particles_, bonds_, contacts_, params_.bond, params_.particleContact));
