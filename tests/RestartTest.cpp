@@ -174,3 +174,28 @@ TEST(Restart, SoakOfRandomSigtermsEndsAsTheUninterruptedRun) {
               compared);
   fs::remove_all(out);
 }
+
+// A full disk, as a file-size limit (ulimit -f) that the snapshots outgrow mid-run: the run ends
+// with status 1 and a message naming the file, and the last good checkpoint (written every
+// second of wall time) is kept and restarts to the end.
+TEST(Restart, FullDiskEndsWithItsMessageAndTheLastCheckpointRestarts) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_fulldisk_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva =
+      sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink +
+      " --set run.end_time=0.5 --set run.snapshot_interval=0.002 --set run.checkpoint_interval=0.5";
+  const std::string cmd = "ulimit -f 1500; " + icedemBinary() + " run " + hsva + " -q -o " + out.string() + " > " +
+                          (out.string() + ".log") + " 2>&1";
+  const int raw = std::system(("sh -c '" + cmd + "'").c_str());
+  const std::string log = readFile(out.string() + ".log");
+  ASSERT_TRUE(WIFEXITED(raw)) << log;
+  EXPECT_EQ(WEXITSTATUS(raw), 1) << log;
+  EXPECT_NE(log.find("cannot write"), std::string::npos) << log;
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5")) << "the last good checkpoint is kept";
+  const std::string again = icedemBinary() + " run --restart " + out.string() +
+                            " --set run.end_time=0.08 --set run.snapshot_interval=0.04 -q > /dev/null 2>&1";
+  EXPECT_EQ(std::system(again.c_str()), 0);
+  EXPECT_NE(readFile(out / "summary.json").find("\"completed\""), std::string::npos);
+  fs::remove_all(out);
+  fs::remove(out.string() + ".log");
+}

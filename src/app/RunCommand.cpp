@@ -194,6 +194,9 @@ struct CaseRun {
     for (size_t q = 0; q < row.size(); ++q)
       loads << (q ? "," : "") << row[q];
     loads << "\n";
+    if (loads.is_open() && loads.bad())
+      throw std::runtime_error("cannot write " + (out / "loads.csv").string() +
+                               " (disk full, or the file larger than allowed?)");
     if (loadsH5)
       loadsH5->append(row);
   }
@@ -688,8 +691,12 @@ int runMain(const RunOptions &options, const char *argv0) {
         if (c.loadsH5)
           c.loadsH5->flush();
       }
-      for (auto &c : cases)
+      for (auto &c : cases) {
         c->loads.flush();
+        if (c->loads.is_open() && c->loads.bad())
+          throw std::runtime_error("cannot write " + (c->out / "loads.csv").string() +
+                                   " (disk full, or the file larger than allowed?); the last checkpoint is kept");
+      }
       if (writer)
         writeCheckpoint((root / "checkpoint.h5").string(), cp);
     };
@@ -779,9 +786,19 @@ int runMain(const RunOptions &options, const char *argv0) {
     };
     if (restart) { // continue the snapshot files, dropping any written after the checkpoint
       for (auto &c : cases)
-        if (writer && fs::exists(c->out / "snapshots.h5"))
-          c->snapshots = std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(),
-                                                         (c->out / "snapshots.xdmf").string(), sim.time() + 1e-12);
+        if (writer && fs::exists(c->out / "snapshots.h5")) {
+          try {
+            c->snapshots = std::make_unique<SnapshotsFile>((c->out / "snapshots.h5").string(),
+                                                           (c->out / "snapshots.xdmf").string(), sim.time() + 1e-12);
+          } catch (const std::runtime_error &e) {
+            // A snapshot file cut short (a full disk) does not hold the run back: it is kept
+            // aside and the snapshots start anew from the checkpoint.
+            std::error_code ec;
+            fs::rename(c->out / "snapshots.h5", c->out / "snapshots.damaged.h5", ec);
+            std::cerr << "icedem: warning: " << e.what()
+                      << "; kept as snapshots.damaged.h5, new snapshots from t = " << sim.time() << " s\n";
+          }
+        }
     } else {
       std::vector<CaseRun *> due;
       for (auto &c : cases)

@@ -1,13 +1,19 @@
 // icedem command-line front end. Host-only (no Kokkos header): parses the command line with
 // CLI11 and hands plain options to the sub-commands.
 #include "Commands.hpp"
+#include "../io/LoadsFile.hpp"
 #include "../parallel/Comm.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 
 int main(int argc, char **argv) {
+  // A file that reaches the process's size limit fails its write (and the run reports it)
+  // instead of the signal ending the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+  icedem::quietHdf5Errors();
   icedem::MpiSession mpi(argc, argv); // built with MPI: one slab of the sheet per rank
   CLI::App app{"icedem: bonded-particle DEM for dynamic sea-ice loads on offshore structures"};
   app.require_subcommand(1);
@@ -71,7 +77,9 @@ int main(int argc, char **argv) {
     std::cerr << what << "\n" << std::flush;
     if (comm.distributed())
       comm.abort(icedem::kExitError);
-    return icedem::kExitError;
+    // No exit handlers: HDF5's would close, again, a file whose write has just failed (and
+    // crash doing so); every file that matters (the checkpoint) is closed and renamed already.
+    std::_Exit(icedem::kExitError);
   };
   try {
     if (*runCmd) {

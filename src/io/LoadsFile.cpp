@@ -11,7 +11,7 @@ namespace {
 constexpr hsize_t kChunk = 1024;
 }
 
-LoadsFile::LoadsFile(const std::string &path, const std::vector<LoadColumn> &columns) {
+LoadsFile::LoadsFile(const std::string &path, const std::vector<LoadColumn> &columns) : path_(path) {
   file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file_ < 0)
     throw std::runtime_error("cannot create " + path);
@@ -40,7 +40,10 @@ LoadsFile::LoadsFile(const std::string &path, const std::vector<LoadColumn> &col
 }
 
 LoadsFile::~LoadsFile() {
-  flush();
+  try {
+    flush();
+  } catch (const std::runtime_error &) { // reported by the flush that failed first
+  }
   for (auto ds : datasets_)
     H5Dclose(ds);
   if (file_ >= 0)
@@ -59,18 +62,23 @@ void LoadsFile::flush() {
     return;
   const hsize_t count = buffer_[0].size(), offset = rows_, total = rows_ + count;
   for (size_t c = 0; c < datasets_.size(); ++c) {
-    H5Dset_extent(datasets_[c], &total);
+    bool ok = H5Dset_extent(datasets_[c], &total) >= 0;
     const hid_t fileSpace = H5Dget_space(datasets_[c]);
     H5Sselect_hyperslab(fileSpace, H5S_SELECT_SET, &offset, nullptr, &count, nullptr);
     const hid_t memSpace = H5Screate_simple(1, &count, nullptr);
-    H5Dwrite(datasets_[c], H5T_NATIVE_DOUBLE, memSpace, fileSpace, H5P_DEFAULT, buffer_[c].data());
+    ok = ok && H5Dwrite(datasets_[c], H5T_NATIVE_DOUBLE, memSpace, fileSpace, H5P_DEFAULT, buffer_[c].data()) >= 0;
     H5Sclose(memSpace);
     H5Sclose(fileSpace);
     buffer_[c].clear();
+    if (!ok)
+      throw std::runtime_error("cannot write " + path_ + " (disk full, or the file larger than allowed?)");
   }
   rows_ = total;
-  H5Fflush(file_, H5F_SCOPE_LOCAL);
+  if (H5Fflush(file_, H5F_SCOPE_LOCAL) < 0)
+    throw std::runtime_error("cannot write " + path_ + " (disk full, or the file larger than allowed?)");
 }
+
+void quietHdf5Errors() { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); }
 
 std::vector<double> readLoadColumn(const std::string &path, const std::string &name) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); // errors are reported as exceptions, not printed

@@ -22,6 +22,7 @@ public:
   void flush();
 
 private:
+  std::string path_;
   long long file_ = -1;
   std::vector<long long> datasets_;
   std::vector<std::vector<double>> buffer_;
@@ -30,6 +31,10 @@ private:
 
 /// \brief Reads one column of a loads.h5 file (throws std::runtime_error when absent).
 std::vector<double> readLoadColumn(const std::string &path, const std::string &name);
+/// \brief Turns off HDF5's own printing of its error stack: every HDF5 failure of icedem is
+/// reported as an exception naming the file (call once, at the start of the process).
+void quietHdf5Errors();
+
 /// \brief Names of the columns of a loads.h5 file.
 std::vector<std::string> loadColumnNames(const std::string &path);
 

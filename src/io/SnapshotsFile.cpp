@@ -10,13 +10,16 @@
 namespace icedem {
 
 namespace {
-void writeArray(hid_t group, const char *name, const std::vector<double> &data, hsize_t rows, hsize_t cols,
+bool writeArray(hid_t group, const char *name, const std::vector<double> &data, hsize_t rows, hsize_t cols,
                 const char *units) {
   hsize_t dims[2] = {rows, cols};
   const hid_t space = H5Screate_simple(cols > 1 ? 2 : 1, dims, nullptr);
   const hid_t ds = H5Dcreate2(group, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (rows > 0)
-    H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  if (ds < 0) {
+    H5Sclose(space);
+    return false;
+  }
+  const bool ok = rows == 0 || H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) >= 0;
   const hid_t strType = H5Tcopy(H5T_C_S1);
   H5Tset_size(strType, std::string(units).size() + 1);
   const hid_t aspace = H5Screate(H5S_SCALAR);
@@ -27,6 +30,7 @@ void writeArray(hid_t group, const char *name, const std::vector<double> &data, 
   H5Tclose(strType);
   H5Dclose(ds);
   H5Sclose(space);
+  return ok;
 }
 } // namespace
 
@@ -92,13 +96,17 @@ void SnapshotsFile::write(const SnapshotData &s) {
   H5Awrite(attr, H5T_NATIVE_DOUBLE, &s.time);
   H5Aclose(attr);
   H5Sclose(aspace);
-  writeArray(group, "position", s.position, n, 3, "m");
-  writeArray(group, "velocity", s.velocity, n, 3, "m/s");
-  writeArray(group, "radius", s.radius, n, 1, "m");
-  writeArray(group, "intact_bonds", s.intactBonds, n, 1, "1");
-  writeArray(group, "fragment", s.fragment, n, 1, "1");
-  H5Gclose(group);
-  H5Fflush(file_, H5F_SCOPE_LOCAL);
+  bool ok = group >= 0;
+  ok = ok && writeArray(group, "position", s.position, n, 3, "m");
+  ok = ok && writeArray(group, "velocity", s.velocity, n, 3, "m/s");
+  ok = ok && writeArray(group, "radius", s.radius, n, 1, "m");
+  ok = ok && writeArray(group, "intact_bonds", s.intactBonds, n, 1, "1");
+  ok = ok && writeArray(group, "fragment", s.fragment, n, 1, "1");
+  if (group >= 0)
+    H5Gclose(group);
+  if (!ok || H5Fflush(file_, H5F_SCOPE_LOCAL) < 0)
+    throw std::runtime_error("cannot write a snapshot to " + h5Name_ + " beside " + xdmfPath_ +
+                             " (disk full, or the file larger than allowed?)");
   times_.push_back(s.time);
   sizes_.push_back(n);
   writeIndex();
