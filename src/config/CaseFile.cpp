@@ -440,6 +440,22 @@ void checkCrossFields(const CaseConfig &c) {
   if (c.plate.present && c.plate.packing == "random" && c.plate.layers != 1)
     throw ConfigError(f + ": plate.packing = \"random\" builds one layer of particles; plate.layers = " +
                       std::to_string(c.plate.layers) + " (allowed: 1)");
+  // Every position within 1e9 m of the origin: beyond it no cell grid holds the scene (and
+  // round-off eats the particle sizes).
+  auto checkPosition = [&](const std::string &key, const Array3 &x) {
+    for (double v : x)
+      if (!(std::fabs(v) < 1e9))
+        throw ConfigError(f + ": " + key + " = [" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " +
+                          std::to_string(x[2]) + "]; allowed: coordinates within 1e9 m of the origin");
+  };
+  if (c.plate.present)
+    checkPosition("plate.origin", c.plate.origin);
+  if (c.structure.present)
+    checkPosition("structure.position", c.structure.position);
+  for (size_t k = 0; k < c.spheres.size(); ++k)
+    checkPosition("sphere[" + std::to_string(k) + "].position", c.spheres[k].position);
+  for (const auto &w : c.walls)
+    checkPosition("wall '" + w.name + "' point", w.point);
   // Nothing may start faster than run.max_speed: the run would stop at its first record.
   auto speed = [](const Array3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
   auto checkSpeed = [&](const std::string &key, const Array3 &v) {
