@@ -442,11 +442,16 @@ void checkCrossFields(const CaseConfig &c) {
                       std::to_string(c.plate.layers) + " (allowed: 1)");
   // Every position within 1e9 m of the origin: beyond it no cell grid holds the scene (and
   // round-off eats the particle sizes).
+  auto num = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
   auto checkPosition = [&](const std::string &key, const Array3 &x) {
     for (double v : x)
       if (!(std::fabs(v) < 1e9))
-        throw ConfigError(f + ": " + key + " = [" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ", " +
-                          std::to_string(x[2]) + "]; allowed: coordinates within 1e9 m of the origin");
+        throw ConfigError(f + ": " + key + " = [" + num(x[0]) + ", " + num(x[1]) + ", " + num(x[2]) +
+                          "]; allowed: coordinates within 1e9 m of the origin");
   };
   if (c.plate.present)
     checkPosition("plate.origin", c.plate.origin);
@@ -460,8 +465,8 @@ void checkCrossFields(const CaseConfig &c) {
   auto speed = [](const Array3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
   auto checkSpeed = [&](const std::string &key, const Array3 &v) {
     if (!(speed(v) < c.run.maxSpeed))
-      throw ConfigError(f + ": " + key + " has a speed of " + std::to_string(speed(v)) +
-                        " m/s; allowed: below run.max_speed = " + std::to_string(c.run.maxSpeed) + " m/s");
+      throw ConfigError(f + ": " + key + " has a speed of " + num(speed(v)) +
+                        " m/s; allowed: below run.max_speed = " + num(c.run.maxSpeed) + " m/s");
   };
   if (c.plate.present)
     checkSpeed("plate.drive_velocity", c.plate.driveVelocity);
