@@ -447,37 +447,41 @@ void checkCrossFields(const CaseConfig &c) {
     s << v;
     return s.str();
   };
-  auto checkPosition = [&](const std::string &key, const Array3 &x) {
-    for (double v : x)
-      if (!(std::fabs(v) < 1e9))
-        throw ConfigError(f + ": " + key + " = [" + num(x[0]) + ", " + num(x[1]) + ", " + num(x[2]) +
-                          "]; allowed: coordinates within 1e9 m of the origin");
+  // Positions within 1e9 m of the origin (beyond, no cell grid holds the scene and round-off
+  // eats the particle sizes); nothing may start faster than run.max_speed (the run would stop
+  // at its first record).
+  struct Vector {
+    std::string key;
+    const Array3 *v;
+    bool position;
   };
+  std::vector<Vector> vectors;
   if (c.plate.present)
-    checkPosition("plate.origin", c.plate.origin);
+    vectors.insert(vectors.end(),
+                   {{"plate.origin", &c.plate.origin, true}, {"plate.drive_velocity", &c.plate.driveVelocity, false}});
   if (c.structure.present)
-    checkPosition("structure.position", c.structure.position);
-  for (size_t k = 0; k < c.spheres.size(); ++k)
-    checkPosition("sphere[" + std::to_string(k) + "].position", c.spheres[k].position);
-  for (const auto &w : c.walls)
-    checkPosition("wall '" + w.name + "' point", w.point);
-  // Nothing may start faster than run.max_speed: the run would stop at its first record.
-  auto speed = [](const Array3 &v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); };
-  auto checkSpeed = [&](const std::string &key, const Array3 &v) {
-    if (!(speed(v) < c.run.maxSpeed))
-      throw ConfigError(f + ": " + key + " has a speed of " + num(speed(v)) +
-                        " m/s; allowed: below run.max_speed = " + num(c.run.maxSpeed) + " m/s");
-  };
-  if (c.plate.present)
-    checkSpeed("plate.drive_velocity", c.plate.driveVelocity);
-  if (c.structure.present)
-    checkSpeed("structure.velocity", c.structure.velocity);
+    vectors.insert(vectors.end(), {{"structure.position", &c.structure.position, true},
+                                   {"structure.velocity", &c.structure.velocity, false}});
   if (c.water.present)
-    checkSpeed("water.current", c.water.current);
-  for (size_t k = 0; k < c.spheres.size(); ++k)
-    checkSpeed("sphere[" + std::to_string(k) + "].velocity", c.spheres[k].velocity);
+    vectors.push_back({"water.current", &c.water.current, false});
+  for (size_t k = 0; k < c.spheres.size(); ++k) {
+    const std::string key = "sphere[" + std::to_string(k) + "].";
+    vectors.insert(vectors.end(), {{key + "position", &c.spheres[k].position, true},
+                                   {key + "velocity", &c.spheres[k].velocity, false}});
+  }
   for (const auto &w : c.walls)
-    checkSpeed("wall '" + w.name + "' velocity", w.velocity);
+    vectors.insert(vectors.end(), {{"wall '" + w.name + "' point", &w.point, true},
+                                   {"wall '" + w.name + "' velocity", &w.velocity, false}});
+  for (const auto &[key, v, position] : vectors) {
+    const Array3 &x = *v;
+    const double speed = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const std::string text = key + " = [" + num(x[0]) + ", " + num(x[1]) + ", " + num(x[2]) + "]";
+    if (position && !(std::fabs(x[0]) < 1e9 && std::fabs(x[1]) < 1e9 && std::fabs(x[2]) < 1e9))
+      throw ConfigError(f + ": " + text + "; allowed: coordinates within 1e9 m of the origin");
+    if (!position && !(speed < c.run.maxSpeed))
+      throw ConfigError(f + ": " + text + ", a speed of " + num(speed) +
+                        " m/s; allowed: below run.max_speed = " + num(c.run.maxSpeed) + " m/s");
+  }
   if (c.plate.floating && !c.water.present)
     throw ConfigError(f + ": plate.floating = true needs a [water] table");
   if (c.structure.present && c.structure.shape == "profile") {
