@@ -66,10 +66,11 @@ constexpr double kPlateRandomAreaFraction = 0.80;
 
 struct PlateConfig {
   bool present = false;
-  double length = 1.0, width = 1.0;     ///< along x and y [m]
-  int layers = 1;                       ///< particle layers through the thickness
-  std::string packing = "hex";          ///< "hex" (in-plane triangular), "cubic" or "random" (one layer)
-  int seed = 1;                         ///< random packing seed
+  double length = 1.0, width = 1.0; ///< along x and y [m]
+  int layers = 1;                   ///< particle layers through the thickness
+  std::string packing =
+      "cubic";  ///< "cubic" (square in plane: the model rule), "hex" (triangular) or "random" (one layer)
+  int seed = 1; ///< random packing seed
   double polydispersity = 0.1;          ///< random packing: radii uniform in (1 +- p) D / 2
   double bondGapRatio = 0.1;            ///< random packing: bond pairs whose surface gap <= ratio x D
   Array3 origin{0.0, 0.0, 0.0};         ///< lower corner of the plate's particle centres

@@ -144,7 +144,7 @@ void describePlate(PlateConfig &c, Table &t) {
   t.num("length", c.length, above(0), "extent along x [m]");
   t.num("width", c.width, above(0), "extent along y [m]");
   t.integer("layers", c.layers, between(1, 1000), "particle layers through the thickness");
-  t.str("packing", c.packing, {"hex", "cubic", "random"}, "in-plane packing");
+  t.str("packing", c.packing, {"cubic", "hex", "random"}, "in-plane packing (cubic: square, the model rule)");
   t.integer("seed", c.seed, between(0, 2147483647), "random packing seed");
   t.num("polydispersity", c.polydispersity, {0, 0.5, true, false}, "random packing: radius spread (1 +- p) D/2");
   t.num("bond_gap_ratio", c.bondGapRatio, between(0, 1), "random packing: bond surface gaps up to this x D");
