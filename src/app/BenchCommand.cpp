@@ -110,7 +110,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
         s << v;
         return s.str();
       };
-      sets.insert(sets.end(), {"plate.length=" + num(L), "plate.width=" + num(W),
+      // The hexagonal lattice whatever the case's: the sheet's size and the cone's 0.5 mm
+      // clearance are laid out for it, and the throughput figures are of this sheet.
+      sets.insert(sets.end(), {"plate.packing=\"hex\"", "plate.length=" + num(L), "plate.width=" + num(W),
                                "structure.position=[" + num(L + 0.3295) + "," + num(0.5 * W) + ",0.0]",
                                "run.snapshot_interval=0", "run.checkpoint_interval=0"});
       Scene merged;
