@@ -236,7 +236,8 @@ void checkMemory(const std::vector<std::unique_ptr<CaseRun>> &cases, const Comm 
                       " particles; at most 2e9 (particle ids are 32-bit): a smaller sheet (plate.length, "
                       "plate.width) or larger particles (ice.diameter)");
   const double share = n / comm.size();
-  const bool separateDevice = Simulation::deviceBytesFree() != Simulation::hostBytesFree();
+  // The device's memory is the host's on host backends (OpenMP, Serial): one budget for both.
+  const bool separateDevice = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
   const double needDevice = share * (kDeviceBytesPerParticle + (separateDevice ? 0.0 : kHostBytesPerParticle));
   const double needHost = share * kHostBytesPerParticle;
   const long long freeDevice = Simulation::deviceBytesFree(), freeHost = Simulation::hostBytesFree();
