@@ -17,6 +17,9 @@
 #   contactlaw E7: Hertz-Mindlin contacts against the linear law: both Bohai cones with Hertz (one
 #             batch; the linear ones are the bohai experiment's) and the HSVA 0.38 m/s case with
 #             each law
+#   lattice   E8: the HSVA case at all four speeds on the random plate (one batch of 4; the square
+#             sheet's four are the reference cases themselves), with the current contact law
+#   lattice_bohai E8 on Bohai: both cones on the random plate (one batch of 2)
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -31,7 +34,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,25p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,26p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -111,8 +114,19 @@ contactlaw)
   batch v380_linear "$(variant v380_linear "$hsva" 'contact.model="linear"' $hsnap)"
   batch v380_hertz "$(variant v380_hertz "$hsva" 'contact.model="hertz"' $hsnap)"
   ;;
+lattice)
+  list=()
+  for v in 040 100 200 380; do
+    list+=("$(variant "random_v$v" "$cases/hsva/cone_v$v.toml" 'plate.packing="random"' $hsnap)")
+  done
+  batch lattice_random "${list[@]}"
+  ;;
+lattice_bohai)
+  batch lattice_bohai "$(variant upward_random "$cases/bohai/upward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)" \
+    "$(variant downward_random "$cases/bohai/downward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)"
+  ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai)" >&2
   exit 2
   ;;
 esac
