@@ -6,6 +6,7 @@
 # no file passes 16 MiB. `device_final.sh OUT BUDGET --continue DIR` runs the Bohai batch on from
 # its checkpoint for BUDGET seconds, skipping HSVA: from /tmp/bohai where an earlier call left it on
 # the same node, else from the packs in DIR.
+# HSVA_WALL_LIMIT 0 skips HSVA. Extra settings for every case: ICEDEM_SET="key=value ...".
 #   device_final.sh OUT [BUDGET] [HSVA_WALL_LIMIT | --continue DIR]
 set -uo pipefail
 out=$1
@@ -18,6 +19,8 @@ fi
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 cd "$here"
 export OMP_PROC_BIND=false
+sets=()
+for kv in ${ICEDEM_SET:-}; do sets+=(--set "$kv"); done
 nvidia-smi --query-gpu=name,driver_version --format=csv,noheader
 
 pack_bohai() { # at most 16 MiB a file: the batch's own files, then each cone and its snapshots
@@ -43,19 +46,21 @@ if [ -n "$packs" ]; then
   ls -la "$out"
   exit 0
 fi
-./icedem.sh run cases/hsva/cone_v040.toml cases/hsva/cone_v100.toml cases/hsva/cone_v200.toml cases/hsva/cone_v380.toml \
-  --set run.end_time=7 --set run.snapshot_interval=1.0 -o /tmp/hsva -q --wall-limit "$HSVA_LIMIT" >/tmp/hsva.log 2>&1
-echo "hsva rc=$? after ${SECONDS} s"
-mv /tmp/hsva.log /tmp/hsva/
-# Two cases a pack: a file may be at most 16 MiB (the four together passed it), and a call
-# returns at most 8 files (these 2, the Bohai batch's 5 and its log).
-tar -C /tmp -czf "$out/hsva_slow.tar.gz" --exclude=checkpoint.h5 hsva/hsva.log hsva/cone_v040 hsva/cone_v100
-tar -C /tmp -czf "$out/hsva_fast.tar.gz" --exclude=checkpoint.h5 hsva/cone_v200 hsva/cone_v380
+if [ "$HSVA_LIMIT" != 0 ]; then
+  ./icedem.sh run cases/hsva/cone_v040.toml cases/hsva/cone_v100.toml cases/hsva/cone_v200.toml cases/hsva/cone_v380.toml \
+    --set run.end_time=7 --set run.snapshot_interval=1.0 "${sets[@]}" -o /tmp/hsva -q --wall-limit "$HSVA_LIMIT" >/tmp/hsva.log 2>&1
+  echo "hsva rc=$? after ${SECONDS} s"
+  mv /tmp/hsva.log /tmp/hsva/
+  # Two cases a pack: a file may be at most 16 MiB (the four together passed it), and a call
+  # returns at most 8 files (these 2, the Bohai batch's 5 and its log).
+  tar -C /tmp -czf "$out/hsva_slow.tar.gz" --exclude=checkpoint.h5 hsva/hsva.log hsva/cone_v040 hsva/cone_v100
+  tar -C /tmp -czf "$out/hsva_fast.tar.gz" --exclude=checkpoint.h5 hsva/cone_v200 hsva/cone_v380
+fi
 # Both Bohai cones as one batch, for what the remaining time allows (a checkpoint at the stop).
 left=$((BUDGET - SECONDS))
-[ "$left" -gt 60 ] && ./icedem.sh run cases/bohai/upward.toml cases/bohai/downward.toml --set run.snapshot_interval=2.0 -o /tmp/bohai -q \
+[ "$left" -gt 60 ] && ./icedem.sh run cases/bohai/upward.toml cases/bohai/downward.toml --set run.snapshot_interval=2.0 "${sets[@]}" -o /tmp/bohai -q \
   --wall-limit "$left" >"$out/bohai.log" 2>&1
 echo "bohai rc=$? after ${SECONDS} s"
 pack_bohai
-cat /tmp/hsva/*/summary.json /tmp/bohai/*/summary.json | grep -E '"(case|status|simulated_time_s|F0_N|Fb_N|Fc_N|F0_N_z|frequency_Hz|Fx_step_max_N|bonds_intact|bonds_initial|wall_time_s|particle_steps_per_s)"'
+cat /tmp/hsva/*/summary.json /tmp/bohai/*/summary.json 2>/dev/null | grep -E '"(case|status|simulated_time_s|F0_N|Fb_N|Fc_N|F0_N_z|frequency_Hz|Fx_step_max_N|bonds_intact|bonds_initial|wall_time_s|particle_steps_per_s)"'
 ls -la "$out"
