@@ -87,14 +87,17 @@ add_library(icedem_core STATIC
   src/run/LoadRecords.cpp
   src/run/Outputs.cpp
   src/run/RunInputs.cpp
+  src/run/RunCases.cpp
   src/run/RunCheckpoint.cpp
   src/run/Stages.cpp
+  src/run/Sweep.cpp
   src/run/Summary.cpp
   src/app/RunCommand.cpp
   src/app/AnalyzeCommand.cpp
   src/app/InfoCommand.cpp
   src/app/BenchCommand.cpp
-  src/app/IsoCommand.cpp)
+  src/app/IsoCommand.cpp
+  src/app/SweepCommand.cpp)
 target_include_directories(icedem_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(icedem_core PUBLIC Kokkos::kokkos icedem_config icedem_parallel Eigen3::Eigen)
 target_link_libraries(icedem_core PRIVATE icedem_warnings)

@@ -26,7 +26,8 @@ else()
     StateTableTest.cpp
     FloatingPlateTest.cpp
     ModelRulesTest.cpp
-    IsoTest.cpp)
+    IsoTest.cpp
+    SweepTest.cpp)
 endif()
 if(ICEDEM_ENABLE_MPI)
   # The decomposition tests start `mpirun -np 2` and `-np 3` of the icedem binary.

@@ -39,6 +39,18 @@ struct IsoOptions {
   IsoOverrides overrides;        ///< values the case does not hold (rubble, ride-up, strength)
 };
 
+struct SweepOptions {
+  std::string casePath;            ///< the case whose variants are run
+  std::vector<std::string> varies; ///< key=value1,value2,...: every combination is a variant
+  std::vector<std::string> sets;   ///< key=value overrides of every variant
+  std::string outDir;              ///< empty: runs/sweep_<case name>
+  double wallLimit = 0.0; ///< > 0: checkpoint and stop after this many seconds (the sweep goes on when given again)
+  int threads = 0;        ///< 0: the backend's default
+  bool quiet = false;     ///< no progress line
+  bool tableOnly = false; ///< only write sweep.csv from the variants' summaries
+  bool noChart = false;   ///< no sweep.png
+};
+
 /// \brief `icedem bench`: particle-steps/s over sheet sizes into OUT/bench.csv (appended).
 int benchMain(const BenchOptions &options, const char *argv0);
 
@@ -49,6 +61,9 @@ int analyzeMain(const std::string &path);
 /// \brief `icedem iso`: the ISO 19906 level-ice actions (Croasdale, Ralston) for the case's ice and
 /// cone, as a table or JSON on stdout; 2 for a case without an upward or downward cone.
 int isoMain(const IsoOptions &options);
+/// \brief `icedem sweep`: every combination of the varied values as a variant of the case, run as
+/// one batch per set of variants sharing their laws, into DIR/sweep.csv and DIR/sweep.png.
+int sweepMain(const SweepOptions &options, const char *argv0);
 /// \brief Initializes Kokkos and prints its version, backend, threads and device.
 int infoMain(int threads, const char *argv0);
 

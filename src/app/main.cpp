@@ -81,6 +81,29 @@ int main(int argc, char **argv) {
                      "rubble friction angle phi [deg] (default 45)");
   isoCmd->add_option("--cohesion", iso.overrides.cohesion, "rubble cohesion c [Pa] (default 0)");
 
+  icedem::SweepOptions sweep;
+  auto *sweepCmd = app.add_subcommand(
+      "sweep", "run every combination of varied case values side by side; a table and chart of their loads");
+  sweepCmd->add_option("case", sweep.casePath, "case file (TOML) whose variants are run")->required();
+  sweepCmd
+      ->add_option("--vary", sweep.varies,
+                   "key=value1,value2,... (repeatable; every combination is a variant; an array value "
+                   "in brackets stays whole)")
+      ->required()
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweepCmd->add_option("--set", sweep.sets, "override a value of every variant: key=value (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  sweepCmd->add_option("-o,--output", sweep.outDir, "sweep folder (default: runs/sweep_<case name>)");
+  sweepCmd->add_option("--wall-limit", sweep.wallLimit,
+                       "seconds of wall time after which the running batch writes its checkpoint and the sweep "
+                       "stops (exit 4); the same command again goes on");
+  sweepCmd->add_option("--threads", sweep.threads, "host threads (OpenMP backend)");
+  sweepCmd->add_flag("-q,--quiet", sweep.quiet, "no progress line");
+  sweepCmd->add_flag("--table-only", sweep.tableOnly, "only write sweep.csv from the variants' summaries");
+  sweepCmd->add_flag("--no-chart", sweep.noChart, "no sweep.png");
+
   auto *referenceCmd = app.add_subcommand(
       "reference",
       "the case-file reference: every table and key, its type, default, allowed values and meaning (Markdown)");
@@ -120,6 +143,8 @@ int main(int argc, char **argv) {
       return icedem::analyzeMain(loadsPath);
     if (*isoCmd)
       return icedem::isoMain(iso);
+    if (*sweepCmd)
+      return icedem::sweepMain(sweep, argv[0]);
     if (*infoCmd)
       return icedem::infoMain(infoThreads, argv[0]);
     if (*referenceCmd) {

@@ -78,8 +78,10 @@ void placeCases(CaseList &cases, Scene &merged, SimParams &params) {
   const bool batch = cases.size() > 1;
   for (size_t ci = 0; ci < cases.size(); ++ci) {
     CaseRun &c = *cases[ci];
-    c.scene = buildScene(c.config);
-    c.params = buildParams(c.config, c.scene, &c.bound);
+    if (c.scene.particles.empty()) { // not built yet (a sweep builds its variants to group them)
+      c.scene = buildScene(c.config);
+      c.params = buildParams(c.config, c.scene, &c.bound);
+    }
     if (ci == 0) {
       params = c.params;
     } else {

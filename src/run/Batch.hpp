@@ -29,7 +29,7 @@ Placement appendSideBySide(Scene &merged, const Scene &scene, const std::string 
 /// unless outDir is given), or DIR/<case name> for each case of a batch.
 fs::path assignFolders(CaseList &cases, const std::string &outDir);
 
-/// Builds every case's scene and laws and places the scenes side by side along y (alone, a scene
+/// Builds every case's scene and laws (unless built already) and places the scenes side by side along y (alone, a scene
 /// goes in as it is) into `merged`, with the laws of the run in `params`: the smallest time step
 /// and the largest contact capacity of the cases. A batch needs the same laws in every case and
 /// at most kMaxWalls walls in all (ConfigError otherwise).

@@ -1,0 +1,199 @@
+// `icedem sweep`: the variants it makes, the batches it runs them in, its table, and that a
+// variant run in the sweep's batch gives the loads it gives alone.
+#include "../src/config/CaseConfig.hpp"
+#include "../src/io/Json.hpp"
+#include "../src/io/TextFile.hpp"
+#include "../src/run/Sweep.hpp"
+#include "CliRun.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using namespace icedem;
+namespace fs = std::filesystem;
+
+TEST(Sweep, ValuesSplitAtTopLevelCommasOnly) {
+  const SweepAxis a = parseSweepAxis("structure.velocity=[-0.1, 0.0, 0.0],[-0.38,0,0]");
+  EXPECT_EQ(a.key, "structure.velocity");
+  ASSERT_EQ(a.values.size(), 2u);
+  EXPECT_EQ(a.values[0], "[-0.1, 0.0, 0.0]");
+  EXPECT_EQ(a.values[1], "[-0.38,0,0]");
+  EXPECT_EQ(expandSweep({a})[0].name, "00_velocity--0.1_0.0_0.0");
+  const SweepAxis s = parseSweepAxis("contact.model=\"hertz\", \"lin,ear\"");
+  ASSERT_EQ(s.values.size(), 2u);
+  EXPECT_EQ(s.values[1], "\"lin,ear\"");
+  EXPECT_THROW(parseSweepAxis("structure.upward_angle"), ConfigError);
+  EXPECT_THROW(parseSweepAxis("=45,55"), ConfigError);
+  EXPECT_THROW(parseSweepAxis("structure.upward_angle=45,,55"), ConfigError);
+  EXPECT_THROW(parseSweepAxis("structure.upward_angle=45,"), ConfigError);
+  EXPECT_THROW(parseSweepAxis("structure.velocity=[-0.1,0,0"), ConfigError);
+}
+
+TEST(Sweep, EveryCombinationOnceTheLastAxisFastest) {
+  const std::vector<SweepAxis> axes = {parseSweepAxis("structure.upward_angle=45,55,70"),
+                                       parseSweepAxis("ice.diameter=0.032,0.04")};
+  const auto v = expandSweep(axes);
+  ASSERT_EQ(v.size(), 6u);
+  EXPECT_EQ(v[0].name, "00_upward_angle-45_diameter-0.032");
+  EXPECT_EQ(v[1].name, "01_upward_angle-45_diameter-0.04");
+  EXPECT_EQ(v[5].name, "05_upward_angle-70_diameter-0.04");
+  EXPECT_EQ(v[3].sets, (std::vector<std::string>{"structure.upward_angle=55", "ice.diameter=0.04"}));
+  EXPECT_EQ(v[4].values, (std::vector<std::string>{"70", "0.032"}));
+  EXPECT_THROW(expandSweep({}), ConfigError);
+  EXPECT_THROW(expandSweep({axes[0], axes[0]}), ConfigError);
+  const SweepAxis many = parseSweepAxis("run.end_time=1,2,3,4,5,6,7,8,9");
+  EXPECT_THROW(expandSweep({many, many.key == "x" ? many : parseSweepAxis("ice.kn=1,2,3,4,5,6,7,8")}), ConfigError);
+}
+
+TEST(Sweep, SummaryScalarsReadBackAsWritten) {
+  JsonObject nested;
+  nested.add("inner_N", 3.0);
+  JsonObject j;
+  j.add("status", "completed")
+      .add("F0_N", 512.25)
+      .add("walls", nested)
+      .add("breaking_peaks", 7)
+      .add("lengths", std::vector<double>{1.0, 2.0});
+  const fs::path dir = fs::temp_directory_path() / "icedem_sweep_json";
+  fs::create_directories(dir);
+  writeTextAtomically((dir / "summary.json").string(), j.str() + "\n");
+  const auto s = readSummaryScalars(dir / "summary.json");
+  EXPECT_EQ(s.at("status"), "\"completed\"");
+  EXPECT_DOUBLE_EQ(std::stod(s.at("F0_N")), 512.25);
+  EXPECT_EQ(s.at("breaking_peaks"), "7");
+  EXPECT_EQ(s.count("walls"), 0u);
+  EXPECT_EQ(s.count("inner_N"), 0u);
+  EXPECT_EQ(s.count("lengths"), 0u);
+  EXPECT_TRUE(readSummaryScalars(dir / "missing.json").empty());
+}
+
+namespace {
+
+struct Outcome {
+  int status = -1;
+  std::string out, err;
+};
+
+Outcome sweepCli(const std::string &args) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string o = (dir / "icedem_sweep_stdout.txt").string(), e = (dir / "icedem_sweep_stderr.txt").string();
+  const std::string cmd = icedem::test::icedemBinary() + " sweep " + args + " > " + o + " 2> " + e;
+  const int raw = std::system(cmd.c_str());
+  Outcome r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = icedem::test::readFile(o);
+  r.err = icedem::test::readFile(e);
+  return r;
+}
+
+/// A small HSVA sheet: the cone meets it at 0.06 s and breaks its edge by 0.12 s.
+std::string smallHsva() {
+  return icedem::test::sourceDir() +
+         "/cases/hsva/cone_short.toml --set plate.length=0.6 --set plate.width=0.8 --set run.end_time=0.12"
+         " --set run.snapshot_interval=0 --set \"structure.position=[0.935, 0.4, 0.0]\"";
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path &p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cur;
+    bool q = false;
+    for (const char ch : line) {
+      if (ch == '"')
+        q = !q;
+      else if (ch == ',' && !q) {
+        cells.push_back(cur);
+        cur.clear();
+      } else
+        cur += ch;
+    }
+    cells.push_back(cur);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+size_t column(const std::vector<std::string> &header, const std::string &name) {
+  for (size_t k = 0; k < header.size(); ++k)
+    if (header[k] == name)
+      return k;
+  ADD_FAILURE() << "no column " << name;
+  return 0;
+}
+
+} // namespace
+
+// Two cone angles share every law: one batch. Each row of sweep.csv is its variant's summary, the
+// ISO 19906 action rises with the angle (both methods grow with the cone's steepness), and the
+// variant run in the batch gives the loads it gives run alone: the scenes are side by side and
+// touch only their own cone.
+TEST(Sweep, ConeAnglesRunAsOneBatchWithTheLoadsEachGivesAlone) {
+  const fs::path out = fs::temp_directory_path() / "icedem_sweep_angles";
+  fs::remove_all(out);
+  const auto r = sweepCli(smallHsva() + " --vary structure.upward_angle=55,70 -q --no-chart -o " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u) << r.out;
+  const auto &h = rows[0];
+  EXPECT_EQ(h[2], "structure.upward_angle");
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(rows[k][column(h, "status")], "completed");
+    const std::string summary = icedem::test::readFile(out / rows[k][column(h, "folder")] / "summary.json");
+    EXPECT_DOUBLE_EQ(std::stod(rows[k][column(h, "F0_N")]), icedem::test::jsonNumber(summary, "F0_N"));
+    EXPECT_GT(std::stod(rows[k][column(h, "F0_N")]), 0.0);
+  }
+  EXPECT_FALSE(fs::exists(out / "batch1")) << "one batch: the variants' folders are in the sweep folder";
+  for (const char *iso : {"iso_croasdale_FH_N", "iso_ralston_FH_N"})
+    EXPECT_GT(std::stod(rows[2][column(h, iso)]), std::stod(rows[1][column(h, iso)])) << iso;
+  const fs::path alone = fs::temp_directory_path() / "icedem_sweep_alone70";
+  fs::remove_all(alone);
+  ASSERT_TRUE(icedem::test::runQuiet(smallHsva() + " --set structure.upward_angle=70", alone));
+  const std::string a = icedem::test::readFile(alone / "summary.json");
+  const std::string b = icedem::test::readFile(out / rows[2][column(h, "folder")] / "summary.json");
+  for (const char *key : {"F0_N", "Fb_N", "mean_N", "Fx_step_max_N", "bonds_intact"})
+    EXPECT_DOUBLE_EQ(icedem::test::jsonNumber(a, key), icedem::test::jsonNumber(b, key)) << key;
+}
+
+// Two bond strengths differ in a law: two batches, each in its own folder. The same command
+// again keeps the finished batches (nothing rerun), and the weaker ice carries less load.
+TEST(Sweep, VariantsOfOtherLawsRunAsBatchesOfTheirOwnAndASweepGoesOn) {
+  const fs::path out = fs::temp_directory_path() / "icedem_sweep_strength";
+  fs::remove_all(out);
+  const std::string args = smallHsva() + " --vary bond.sigma_b_max=0.1e6,0.5e6 -q --no-chart -o " + out.string();
+  const auto r = sweepCli(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_TRUE(fs::exists(out / "batch1" / "00_sigma_b_max-0.1e6" / "summary.json"));
+  ASSERT_TRUE(fs::exists(out / "batch2" / "01_sigma_b_max-0.5e6" / "summary.json"));
+  const auto rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto &h = rows[0];
+  const double weak = std::stod(rows[1][column(h, "F0_N")]), strong = std::stod(rows[2][column(h, "F0_N")]);
+  // The HSVA load is strength-limited (E3 in docs/validation.md: half the bond strength, a third
+  // of F0), so a fifth of the strength must carry well under half the peak load.
+  EXPECT_LT(weak, 0.5 * strong);
+  const auto stamp = fs::last_write_time(out / "batch1" / "00_sigma_b_max-0.1e6" / "summary.json");
+  const auto again = sweepCli(smallHsva() + " --vary bond.sigma_b_max=0.1e6,0.5e6 --no-chart -o " + out.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_NE(again.err.find("finished already: kept"), std::string::npos) << again.err;
+  EXPECT_EQ(fs::last_write_time(out / "batch1" / "00_sigma_b_max-0.1e6" / "summary.json"), stamp);
+}
+
+TEST(Sweep, BadSweepsAreRefusedBeforeAnythingRuns) {
+  const fs::path out = fs::temp_directory_path() / "icedem_sweep_bad";
+  fs::remove_all(out);
+  for (const std::string &bad : {std::string(" --vary structure.upward_angle"),
+                                 std::string(" --vary structure.upward_angle=45 --vary structure.upward_angle=55"),
+                                 std::string(" --vary structure.upward_angle=45,55 --set structure.upward_angle=50"),
+                                 std::string(" --vary structure.no_such_key=1,2")}) {
+    const auto r = sweepCli(smallHsva() + bad + " -q --no-chart -o " + out.string());
+    EXPECT_EQ(r.status, 2) << bad << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out / "sweep.csv")) << bad;
+  }
+  const auto r = sweepCli(smallHsva() + " --vary structure.upward_angle=45,95 -q --no-chart -o " + out.string());
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_NE(r.err.find("variant 01_upward_angle-95"), std::string::npos) << r.err;
+}
