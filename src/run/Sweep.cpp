@@ -190,8 +190,8 @@ int writeSweepTable(const fs::path &root, const std::vector<SweepAxis> &axes, co
   for (size_t k = 0; k < variants.size(); ++k) {
     const auto scalars = readSummaryScalars(root / folders[k] / "summary.json");
     csv << csvField(variants[k].name) << "," << csvField(folders[k]);
-    for (const auto &v : variants[k].values)
-      csv << "," << csvField(v);
+    for (const auto &v : variants[k].values) // a string value without its TOML quotes
+      csv << "," << csvField(v.size() >= 2 && v.front() == '"' && v.back() == '"' ? v.substr(1, v.size() - 2) : v);
     for (const auto &c : kSweepColumns) {
       const auto it = scalars.find(c);
       csv << "," << (it == scalars.end() ? "" : csvField(cell(it->second)));
