@@ -86,6 +86,13 @@ def main():
             if categories:
                 ax.set_xticks(range(len(categories)))
                 ax.set_xticklabels(categories, rotation=20)
+            else:  # the varied values themselves as the ticks, as given
+                ticks = {}
+                for row in rows:
+                    ticks.setdefault(x_of(row), row[key])
+                if len(ticks) <= 8:
+                    ax.set_xticks(sorted(ticks))
+                    ax.set_xticklabels([ticks[t] for t in sorted(ticks)], rotation=20 if len(ticks) > 4 else 0)
             arrays = any(row[key].strip().startswith("[") for row in rows)
             ax.set_xlabel(f"|{key}|" if arrays else key)
             ax.set_ylabel(title)
