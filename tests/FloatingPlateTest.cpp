@@ -288,3 +288,18 @@ void expectEdgeBreak(const std::string &packing) {
 
 TEST(FloatingPlate, EdgeLoadedCubicStripBreaksAtItsOwnStrength) { expectEdgeBreak("cubic"); }
 TEST(FloatingPlate, EdgeLoadedHexStripBreaksAtItsOwnStrength) { expectEdgeBreak("hex"); }
+
+// The random plate has no analytic moment capacity: its bonds run in every direction (those
+// oblique to the crack bend less per unit curvature and carry the moment on shorter arms) and
+// its radii spread (1 +- 0.1) D / 2 gives the smallest pairs the weakest sections, which fail
+// first. Measured against the square strip at the same bond strength and sphere size: the random
+// strip breaks at about half the edge load (2.07 against 4.09 N/m, 2-core x86-64, OpenMP).
+// The test holds it at most 0.8 of the square strip's (the measured 0.50 with room for the
+// packing's seed), which a later change to the random plate's builder or bonds must keep or report.
+TEST(FloatingPlate, EdgeLoadedRandomStripBreaksBelowTheSquareOne) {
+  const EdgeBreak random = edgeLoadedStrip("random"), square = edgeLoadedStrip("cubic");
+  std::printf("edge-loaded strip: random breaks at q = %.3f N/m, square at %.3f N/m (%.2fx)\n", random.qMeasured,
+              square.qMeasured, random.qMeasured / square.qMeasured);
+  EXPECT_GT(random.qMeasured, 0.0);
+  EXPECT_LT(random.qMeasured, 0.8 * square.qMeasured);
+}
