@@ -180,6 +180,11 @@ TEST(Sweep, VariantsOfOtherLawsRunAsBatchesOfTheirOwnAndASweepGoesOn) {
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_NE(again.err.find("finished already: kept"), std::string::npos) << again.err;
   EXPECT_EQ(fs::last_write_time(out / "batch1" / "00_sigma_b_max-0.1e6" / "summary.json"), stamp);
+  // Another sweep into the same folder would take these variants for its own: refused.
+  const auto other = sweepCli(
+      smallHsva() + " --set ice.density=900 --vary bond.sigma_b_max=0.1e6,0.5e6 -q --no-chart -o " + out.string());
+  EXPECT_EQ(other.status, 2) << other.err;
+  EXPECT_NE(other.err.find("holds another sweep"), std::string::npos) << other.err;
 }
 
 TEST(Sweep, BadSweepsAreRefusedBeforeAnythingRuns) {

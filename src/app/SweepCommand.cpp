@@ -1,6 +1,7 @@
 // `icedem sweep`: the variants of one case run side by side (one batch for each set of variants
 // that share their laws), the table of their loads beside the ISO 19906 actions, and the chart.
 #include "../geometry/Builders.hpp"
+#include "../io/TextFile.hpp"
 #include "../physics/CaseLaws.hpp"
 #include "../run/RunCases.hpp"
 #include "../run/RunInputs.hpp"
@@ -12,6 +13,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <set>
 
 namespace icedem {
@@ -131,6 +133,23 @@ int sweep(const SweepOptions &options, const char *argv0) {
     for (const size_t k : groups[g])
       folders[k] = groups.size() == 1 ? variants[k].name : "batch" + std::to_string(g + 1) + "/" + variants[k].name;
   fs::create_directories(root);
+  // The folder's own sweep: the same command again goes on with it; another sweep (other
+  // settings, other values) would take its finished variants for its own, so it is refused.
+  std::string signature = "case " + options.casePath + "\n";
+  for (const auto &set : options.sets)
+    signature += "set " + set + "\n";
+  for (const auto &v : options.varies)
+    signature += "vary " + v + "\n";
+  const fs::path signatureFile = root / "sweep_command.txt";
+  if (fs::exists(signatureFile)) {
+    std::ifstream in(signatureFile);
+    const std::string before((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (before != signature)
+      throw ConfigError(root.string() + " holds another sweep (" + signatureFile.string() +
+                        "); give another -o folder, or remove that one");
+  } else {
+    writeTextAtomically(signatureFile.string(), signature);
+  }
   writeSweepTable(root, axes, variants, folders);
   if (!options.quiet)
     std::cerr << "icedem: sweep of " << variants.size() << " variants of " << options.casePath << " as "
