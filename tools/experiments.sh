@@ -20,6 +20,8 @@
 #   lattice   E8: the HSVA case at all four speeds on the random plate (one batch of 4; the square
 #             sheet's four are the reference cases themselves), with the current contact law
 #   lattice_bohai E8 on Bohai: both cones on the random plate (one batch of 2)
+#   widthlow  E6 at low speed: the 0.1 m/s case on a 4.2 m wide sheet (the 2.8 m one is the
+#             reference case)
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -34,7 +36,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,26p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,28p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -125,8 +127,12 @@ lattice_bohai)
   batch lattice_bohai "$(variant upward_random "$cases/bohai/upward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)" \
     "$(variant downward_random "$cases/bohai/downward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)"
   ;;
+widthlow)
+  batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
+    'structure.position=[3.835, 2.1, 0.0]' $hsnap)"
+  ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow)" >&2
   exit 2
   ;;
 esac
