@@ -187,6 +187,30 @@ TEST(Sweep, VariantsOfOtherLawsRunAsBatchesOfTheirOwnAndASweepGoesOn) {
   EXPECT_NE(other.err.find("holds another sweep"), std::string::npos) << other.err;
 }
 
+// A sweep stopped by its wall limit keeps its checkpoint; the same command again continues the
+// batch from it to the end (a restart repeats the run bit for bit: Restart.*).
+TEST(Sweep, AnInterruptedSweepGoesOnFromItsCheckpoint) {
+  const fs::path out = fs::temp_directory_path() / "icedem_sweep_interrupted";
+  fs::remove_all(out);
+  const std::string args =
+      smallHsva() + " --vary structure.upward_angle=55,70 --wall-limit 2 -q --no-chart -o " + out.string();
+  const auto first = sweepCli(args);
+  ASSERT_EQ(first.status, 4) << first.err;
+  ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
+  const auto stopped = readSummaryScalars(out / "00_upward_angle-55" / "summary.json");
+  EXPECT_EQ(stopped.at("status"), "\"interrupted\"");
+  const auto again = sweepCli(smallHsva() + " --vary structure.upward_angle=55,70 -q --no-chart -o " + out.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  const auto rows = readCsv(out / "sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const auto &h = rows[0];
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(rows[k][column(h, "status")], "completed");
+    EXPECT_NEAR(std::stod(rows[k][column(h, "simulated_time_s")]), 0.12, 1e-4);
+    EXPECT_GT(std::stod(rows[k][column(h, "F0_N")]), 0.0);
+  }
+}
+
 TEST(Sweep, BadSweepsAreRefusedBeforeAnythingRuns) {
   const fs::path out = fs::temp_directory_path() / "icedem_sweep_bad";
   fs::remove_all(out);
