@@ -10,8 +10,8 @@
 #             wide (the cone on the centre line); a batch of 6 and the random sheet alone
 #   strength  E3: the HSVA case at 0.38 and 0.1 m/s with sigma_b_max 0.25 and 1.0 MPa (the
 #             0.5 MPa runs are the packing experiment's and the paper cases'); two batches of 2
-#   breaktest the HSVA 0.38 m/s case with the break test on the elastic force only, and with
-#             Eq. 3's |F_n|; two runs
+#   breaktest the HSVA 0.38 m/s case with the break test on the elastic force only, and the
+#             0.38 and 0.1 m/s cases with Eq. 3's |F_n| (a batch of 2)
 #   bohai     E1: both Bohai cones with 1 ms records; one batch of 2
 #   seaice    E5: both Bohai cones with Section 3's sea-ice strength (sigma_b_max 1.5 MPa); one batch
 #   contactlaw E7: Hertz-Mindlin contacts against the linear law: both Bohai cones with Hertz (one
@@ -101,7 +101,8 @@ strength)
   ;;
 breaktest)
   batch elastic "$(variant v380_elastic "$hsva" 'bond.failure_force="elastic"' $hsnap)"
-  batch absolute "$(variant v380_absolute "$hsva" 'bond.normal_stress="absolute"' $hsnap)"
+  batch absolute "$(variant v380_absolute "$hsva" 'bond.normal_stress="absolute"' $hsnap)" \
+    "$(variant v100_absolute "$cases/hsva/cone_v100.toml" 'bond.normal_stress="absolute"' $hsnap)"
   ;;
 bohai)
   batch bohai "$(variant upward "$cases/bohai/upward.toml")" "$(variant downward "$cases/bohai/downward.toml")"
