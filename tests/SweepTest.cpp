@@ -43,7 +43,7 @@ TEST(Sweep, EveryCombinationOnceTheLastAxisFastest) {
   EXPECT_THROW(expandSweep({}), ConfigError);
   EXPECT_THROW(expandSweep({axes[0], axes[0]}), ConfigError);
   const SweepAxis many = parseSweepAxis("run.end_time=1,2,3,4,5,6,7,8,9");
-  EXPECT_THROW(expandSweep({many, many.key == "x" ? many : parseSweepAxis("ice.kn=1,2,3,4,5,6,7,8")}), ConfigError);
+  EXPECT_THROW(expandSweep({many, parseSweepAxis("ice.kn=1,2,3,4,5,6,7,8")}), ConfigError); // 72 variants
 }
 
 TEST(Sweep, SummaryScalarsReadBackAsWritten) {

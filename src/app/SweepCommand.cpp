@@ -45,9 +45,7 @@ fs::path chartScript() {
   const fs::path exe = fs::canonical("/proc/self/exe", ec);
   if (ec)
     return {};
-  for (const fs::path &p :
-       {exe.parent_path() / ".." / "tools" / "plot_sweep.py",
-        exe.parent_path() / ".." / ".." / "tools" / "plot_sweep.py", exe.parent_path() / "plot_sweep.py"})
+  for (const fs::path &p : {exe.parent_path() / ".." / "tools" / "plot_sweep.py", exe.parent_path() / "plot_sweep.py"})
     if (fs::exists(p))
       return fs::weakly_canonical(p);
   return {};
