@@ -22,6 +22,9 @@
 #   lattice_bohai E8 on Bohai: both cones on the random plate (one batch of 2)
 #   widthlow  E6 at low speed: the 0.1 m/s case on a 4.2 m wide sheet (the 2.8 m one is the
 #             reference case)
+#   hexcal    E10: the HSVA case at all four speeds on the hexagonal sheet with its bond strength
+#             scaled by 0.77 / 1.02 = 0.755, so that the sheet's flexural strength is the regular
+#             beam's (0.77 sigma_b) instead of 1.02 sigma_b; one batch of 4
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -36,7 +39,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,28p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,31p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -128,12 +131,19 @@ lattice_bohai)
   batch lattice_bohai "$(variant upward_random "$cases/bohai/upward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)" \
     "$(variant downward_random "$cases/bohai/downward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)"
   ;;
+hexcal)
+  list=()
+  for v in 040 100 200 380; do
+    list+=("$(variant "hexcal_v$v" "$cases/hsva/cone_v$v.toml" 'plate.packing="hex"' bond.sigma_b_max=0.3775e6 $hsnap)")
+  done
+  batch hexcal "${list[@]}"
+  ;;
 widthlow)
   batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
     'structure.position=[3.835, 2.1, 0.0]' $hsnap)"
   ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal)" >&2
   exit 2
   ;;
 esac
