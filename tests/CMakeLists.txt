@@ -27,7 +27,8 @@ else()
     FloatingPlateTest.cpp
     ModelRulesTest.cpp
     IsoTest.cpp
-    SweepTest.cpp)
+    SweepTest.cpp
+    JacketTest.cpp)
 endif()
 if(ICEDEM_ENABLE_MPI)
   # The decomposition tests start `mpirun -np 2` and `-np 3` of the icedem binary.

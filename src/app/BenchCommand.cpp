@@ -144,8 +144,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       auto step = [&] {
         sim.step();
         for (auto &c : cases)
-          if (c->structureWall >= 0)
-            advanceStructure(sim, c->structureWall, *c->structure, c->towing);
+          if (c->hasStructure())
+            advanceStructure(sim, c->legWalls, *c->structure, c->towing);
       };
       // Warm-up: the cone reaches the ice (0.5 mm at 0.38 m/s: about 420 steps) and the first
       // sort and list rebuilds are done.

@@ -105,9 +105,12 @@ struct StructureConfig {
   double top = 0.5, bottom = -0.3;        ///< extent of the structure along z [m]
   std::vector<double> profileR, profileZ; ///< shape = "profile": meridian points (z ascending)
   Array3 position{0.0, 0.0, 0.0};
-  Array3 velocity{0.0, 0.0, 0.0}; ///< towing velocity (motion = "towed")
-  std::string motion = "towed";   ///< "towed" or "fixed"
-  double mass = 1000.0, dampingRatio = 0.03, stiffness = 1e7;
+  Array3 velocity{0.0, 0.0, 0.0};                             ///< towing velocity (motion = "towed")
+  std::string motion = "towed";                               ///< "towed" or "fixed"
+  double mass = 1000.0, dampingRatio = 0.03, stiffness = 1e7; ///< each leg's
+  /// A jacket: each leg's axis at position + (leg_x[k], leg_y[k]) [m]; none: one leg at position.
+  std::vector<double> legX, legY;
+  std::string coupling = "separate"; ///< the legs: "separate" (each on its own spring) or "deck" (one rigid body)
 };
 
 /// \brief A box-shaped bonded sample (the bending beam): centres fill [origin, origin + size].
@@ -160,6 +163,17 @@ struct CaseConfig {
 
 /// \brief Reads and validates a case file, applying `--set key=value` overrides first.
 /// Throws ConfigError on any bad input.
+/// The names of the structure's legs, as their walls and record columns: "structure" for one leg,
+/// "leg1" ... "legN" for a jacket (whose whole load is "structure").
+inline std::vector<std::string> structureLegNames(const StructureConfig &s) {
+  if (s.legX.empty())
+    return {"structure"};
+  std::vector<std::string> names;
+  for (size_t k = 0; k < s.legX.size(); ++k)
+    names.push_back("leg" + std::to_string(k + 1));
+  return names;
+}
+
 CaseConfig loadCase(const std::string &path, const std::vector<std::string> &overrides);
 
 /// \brief The fully resolved case as TOML: every parameter with its value, then a [derived]

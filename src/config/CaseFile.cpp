@@ -184,9 +184,13 @@ void describeStructure(StructureConfig &c, Table &t) {
   t.vec3("position", c.position, "axis point at the waterline [m]");
   t.vec3("velocity", c.velocity, "towing velocity [m/s] (motion = towed)");
   t.str("motion", c.motion, {"towed", "fixed"}, "towed by a carriage through the spring, or on fixed ground");
-  t.num("mass", c.mass, above(0), "structure mass M [kg]");
+  t.num("mass", c.mass, above(0), "structure mass M [kg] (of each leg)");
   t.num("damping_ratio", c.dampingRatio, between(0, 1), "structure damping ratio xi");
-  t.num("stiffness", c.stiffness, above(0), "structure stiffness K [N/m]");
+  t.num("stiffness", c.stiffness, above(0), "structure stiffness K [N/m] (of each leg)");
+  t.numList("leg_x", c.legX, {}, "a jacket: each leg's axis offset from position along x [m]");
+  t.numList("leg_y", c.legY, {}, "a jacket: each leg's axis offset from position along y [m]");
+  t.str("coupling", c.coupling, {"separate", "deck"},
+        "a jacket's legs: each on its own spring (separate) or one rigid deck that translates and turns");
 }
 
 void describeBeam(BeamConfig &c, Table &t) {
@@ -503,8 +507,18 @@ void checkCrossFields(const CaseConfig &c) {
                       "as means over 1 ms in every case, so that F0, Fb and Fc mean the same everywhere)");
   if (c.structure.present && !(c.structure.bottom < c.structure.top))
     throw ConfigError(f + ": structure.bottom must be below structure.top");
-  if (c.walls.size() + (c.structure.present ? 1 : 0) + (c.bending.present ? 3 : 0) > 8)
-    throw ConfigError(f + ": at most 8 walls (structure and rollers included)");
+  const size_t legs = c.structure.present ? std::max<size_t>(1, c.structure.legX.size()) : 0;
+  if (c.structure.present) {
+    const StructureConfig &s = c.structure;
+    if (s.legX.size() != s.legY.size())
+      throw ConfigError(f + ": structure.leg_x has " + std::to_string(s.legX.size()) + " values and leg_y " +
+                        std::to_string(s.legY.size()) + "; one (leg_x, leg_y) per leg");
+    if (s.legX.size() == 1)
+      throw ConfigError(f + ": structure.leg_x and leg_y give one leg; a jacket has two or more (one leg: leave "
+                            "them out and place it by structure.position)");
+  }
+  if (c.walls.size() + legs + (c.bending.present ? 3 : 0) > 8)
+    throw ConfigError(f + ": at most 8 walls (each leg of the structure and the rollers included)");
   if (c.bending.present) {
     if (!c.beam.present)
       throw ConfigError(f + ": [bending] needs a [beam] to bend");
@@ -523,7 +537,10 @@ void checkCrossFields(const CaseConfig &c) {
   // bending roller's.
   std::vector<std::string> names;
   if (c.structure.present)
-    names.push_back("structure");
+    for (const auto &n : structureLegNames(c.structure))
+      names.push_back(n);
+  if (c.structure.present && legs > 1)
+    names.push_back("structure"); // the whole jacket's columns
   if (c.bending.present)
     names.insert(names.end(), {"support_left", "support_right", "loader"});
   for (const auto &w : c.walls) {

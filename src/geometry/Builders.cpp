@@ -491,15 +491,33 @@ Scene buildScene(const CaseConfig &config) {
                         " points");
     Wall w;
     w.type = WallType::Revolution;
-    w.point = toVec3(config.structure.position);
     w.axis = {0, 0, 1};
     w.velocity = {0, 0, 0}; // its motion comes from the structure model
     w.profilePoints = int(profile.size());
+    double widest = 0.0;
     for (size_t k = 0; k < profile.size(); ++k) {
       w.profileR[k] = profile[k].first;
       w.profileZ[k] = profile[k].second;
+      widest = std::max(widest, 2.0 * profile[k].first);
     }
-    scene.addWall(w, "structure", WallRole::Structure);
+    // One wall a leg (a jacket's legs at their offsets); no two legs may touch.
+    const StructureConfig &sc = config.structure;
+    const std::vector<std::string> names = structureLegNames(sc);
+    for (size_t a = 0; a < sc.legX.size(); ++a)
+      for (size_t b = a + 1; b < sc.legX.size(); ++b) {
+        const double d = std::hypot(sc.legX[a] - sc.legX[b], sc.legY[a] - sc.legY[b]);
+        if (!(d >= widest))
+          throw ConfigError(config.path + ": legs " + std::to_string(a + 1) + " and " + std::to_string(b + 1) +
+                            " are " + std::to_string(d) +
+                            " m apart; allowed: at least the structure's widest diameter, " + std::to_string(widest) +
+                            " m");
+      }
+    for (size_t k = 0; k < names.size(); ++k) {
+      w.point = toVec3(sc.position);
+      if (!sc.legX.empty())
+        w.point += Vec3{sc.legX[k], sc.legY[k], 0.0};
+      scene.addWall(w, names[k], WallRole::Structure);
+    }
   }
   for (const auto &wc : config.walls) {
     Wall w;

@@ -108,14 +108,19 @@ void placeCases(CaseList &cases, Scene &merged, SimParams &params) {
 void attachStructure(CaseRun &c, double dt) {
   for (int k = 0; k < c.nWalls(); ++k) {
     if (c.scene.role(k) == WallRole::Structure)
-      c.structureWall = c.firstWall + k;
+      c.legWalls.push_back(c.firstWall + k);
     if (c.scene.role(k) == WallRole::Loader)
       c.loader = c.firstWall + k;
   }
   const StructureConfig &sc = c.config.structure;
   c.towing = sc.motion == "towed" ? Vec3{sc.velocity[0], sc.velocity[1], sc.velocity[2]} : Vec3{};
-  c.structure =
-      std::make_unique<StructureModel>(StructureModel::singleMass(sc.mass, sc.dampingRatio, sc.stiffness, dt));
+  const std::vector<double> dx = sc.legX.empty() ? std::vector<double>{0.0} : sc.legX;
+  const std::vector<double> dy = sc.legY.empty() ? std::vector<double>{0.0} : sc.legY;
+  c.structure = std::make_unique<StructureModel>(
+      StructureModel::legs(dx, dy, sc.coupling, sc.mass, sc.dampingRatio, sc.stiffness, dt));
+  c.legStepMaxForce.assign(c.legWalls.size(), std::vector<double>{0.0, 0.0});
+  c.legSeriesFx.assign(c.jacket() ? c.legWalls.size() : 0, {});
+  c.legSeriesFz.assign(c.jacket() ? c.legWalls.size() : 0, {});
 }
 
 } // namespace icedem

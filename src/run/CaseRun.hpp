@@ -34,7 +34,8 @@ struct CaseRun {
   int firstParticle = 0, nParticles = 0, firstWall = 0;
   double shiftY = 0.0; ///< where the batch put the scene along y
   long long totalSteps = 0, recordEvery = 1, snapshotEvery = 0, stepsDone = 0;
-  int structureWall = -1, loader = -1; // global wall indices
+  std::vector<int> legWalls; ///< global wall index of each leg of the structure (none: no structure)
+  int loader = -1;           ///< global wall index of the bending test's loader
   Vec3 towing;
   std::unique_ptr<StructureModel> structure;
   std::vector<LoadColumn> columns;
@@ -42,10 +43,13 @@ struct CaseRun {
   std::unique_ptr<LoadsFile> loadsH5;
   std::unique_ptr<ThreePointBending> bendingTest;
   std::vector<double> peakWallForce, peakSphereForce, wallForceSum;
-  /// The structure's largest |F_x| and |F_z| of any single step (the records are 1 ms means).
+  /// The structure's largest |F_x| and |F_z| of any single step (the records are 1 ms means):
+  /// the whole structure's, then each leg's of a jacket.
   std::vector<double> stepMaxForce{0.0, 0.0};
+  std::vector<std::vector<double>> legStepMaxForce;
   long long wallForceSteps = 0;
   std::vector<double> seriesT, seriesFx, seriesFz, seriesSx; // structure load history for the analysis
+  std::vector<std::vector<double>> legSeriesFx, legSeriesFz; // and each leg's, for a jacket
   std::unique_ptr<SnapshotsFile> snapshots;
   std::string failure;
   bool done = false;
@@ -65,6 +69,9 @@ struct CaseRun {
   /// A restart: every column of the case's loads.h5 as it was before the run folder is touched.
   std::map<std::string, std::vector<double>> recorded;
 
+  bool hasStructure() const { return !legWalls.empty(); }
+  /// A jacket: more than one leg, each with its own records beside the whole structure's.
+  bool jacket() const { return legWalls.size() > 1; }
   int nSpheres() const { return int(config.spheres.size()); }
   int nWalls() const { return int(scene.walls.size()); }
   int idEnd() const { return firstParticle + nParticles; }

@@ -37,8 +37,8 @@ std::string healthFailure(const CaseRun &c, const Simulation &sim, const Diagnos
 bool afterStep(CaseRun &c, Simulation &sim, double dt, std::vector<CaseRun *> &snapshotsDue) {
   bool stop = false;
   accumulateWallForces(c, sim);
-  if (c.structureWall >= 0)
-    advanceStructure(sim, c.structureWall, *c.structure, c.towing);
+  if (c.hasStructure())
+    advanceStructure(sim, c.legWalls, *c.structure, c.towing);
   c.stepsDone = sim.steps();
   if (sim.steps() % c.recordEvery == 0 || sim.steps() == c.totalSteps) {
     const Diagnostics d = sim.diagnostics(c.firstParticle, c.idEnd());

@@ -12,17 +12,22 @@ void defineRecordColumns(CaseRun &c) {
   for (const auto &name : c.scene.wallNames)
     for (const char *q : {"_Fx_N", "_Fy_N", "_Fz_N"})
       c.columns.push_back({name + q, "N"});
-  if (c.structureWall >= 0) {
+  if (c.hasStructure()) {
+    if (c.jacket()) // the whole structure's load beside its legs'
+      for (const char *q : {"_Fx_N", "_Fy_N", "_Fz_N"})
+        c.columns.push_back({std::string("structure") + q, "N"});
     c.columns.push_back({"structure_support_Fx_N", "N"});
     c.columns.push_back({"structure_support_Fy_N", "N"});
-    for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
-      c.columns.push_back({std::string("structure_") + q +
-                               (q[0] == 'u'   ? "_m"
-                                : q[0] == 'v' ? "_m_per_s"
-                                              : "_m_per_s2"),
-                           q[0] == 'u'   ? "m"
-                           : q[0] == 'v' ? "m/s"
-                                         : "m/s^2"});
+    // Each leg's motion (one leg: the structure's).
+    for (int leg : c.legWalls)
+      for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
+        c.columns.push_back({(c.jacket() ? c.scene.wallNames[leg - c.firstWall] : std::string("structure")) + "_" + q +
+                                 (q[0] == 'u'   ? "_m"
+                                  : q[0] == 'v' ? "_m_per_s"
+                                                : "_m_per_s2"),
+                             q[0] == 'u'   ? "m"
+                             : q[0] == 'v' ? "m/s"
+                                           : "m/s^2"});
   }
   // Every [[sphere]] is probed: they are the last particles of the case's scene.
   for (int k = 0; k < c.nSpheres(); ++k)
@@ -40,15 +45,32 @@ void accumulateWallForces(CaseRun &c, const Simulation &sim) {
     c.peakWallForce[k] = std::max(c.peakWallForce[k], std::sqrt(wf[3 * k] * wf[3 * k] + wf[3 * k + 1] * wf[3 * k + 1] +
                                                                 wf[3 * k + 2] * wf[3 * k + 2]));
   }
-  if (c.structureWall >= 0) {
-    const double *sf = sim.wallForces().data() + 3 * c.structureWall;
-    c.stepMaxForce[0] = std::max(c.stepMaxForce[0], std::fabs(sf[0]));
-    c.stepMaxForce[1] = std::max(c.stepMaxForce[1], std::fabs(sf[2]));
+  if (c.hasStructure()) {
+    double fx = 0.0, fz = 0.0;
+    for (size_t k = 0; k < c.legWalls.size(); ++k) {
+      const double *lf = sim.wallForces().data() + 3 * c.legWalls[k];
+      fx += lf[0];
+      fz += lf[2];
+      c.legStepMaxForce[k][0] = std::max(c.legStepMaxForce[k][0], std::fabs(lf[0]));
+      c.legStepMaxForce[k][1] = std::max(c.legStepMaxForce[k][1], std::fabs(lf[2]));
+    }
+    c.stepMaxForce[0] = std::max(c.stepMaxForce[0], std::fabs(fx));
+    c.stepMaxForce[1] = std::max(c.stepMaxForce[1], std::fabs(fz));
   }
   ++c.wallForceSteps;
 }
 
 namespace {
+/// The whole structure's load: the sum of its legs' (wf: the case's walls' forces, 3 a wall).
+Vec3 structureLoad(const CaseRun &c, const std::vector<double> &wf) {
+  Vec3 total{};
+  for (int leg : c.legWalls) {
+    const size_t k = size_t(3 * (leg - c.firstWall));
+    total += Vec3{wf[k], wf[k + 1], wf[k + 2]};
+  }
+  return total;
+}
+
 /// The mean force on each of the case's walls since the previous record (the step's own force
 /// before any step was summed); the sums start again.
 std::vector<double> meanWallForces(CaseRun &c, const Simulation &sim) {
@@ -69,15 +91,23 @@ void recordCase(CaseRun &c, Simulation &sim, const Diagnostics &d) {
                              double(intact)};
   const std::vector<double> wf = meanWallForces(c, sim);
   row.insert(row.end(), wf.begin(), wf.end());
-  if (c.structureWall >= 0) {
-    const int k = c.structureWall - c.firstWall;
+  if (c.hasStructure()) {
+    const Vec3 total = structureLoad(c, wf);
+    if (c.jacket()) {
+      row.insert(row.end(), {total.x, total.y, total.z});
+      for (size_t k = 0; k < c.legWalls.size(); ++k) {
+        c.legSeriesFx[k].push_back(wf[3 * (c.legWalls[k] - c.firstWall)]);
+        c.legSeriesFz[k].push_back(wf[3 * (c.legWalls[k] - c.firstWall) + 2]);
+      }
+    }
     const Eigen::Vector3d support = c.structure->supportForce();
     row.insert(row.end(), {support[0], support[1]});
-    const Eigen::Vector3d u = c.structure->displacement(), v = c.structure->velocity(), a = c.structure->acceleration();
-    row.insert(row.end(), {u[0], u[1], v[0], v[1], a[0], a[1]});
+    const Eigen::VectorXd u = c.structure->displacement(), v = c.structure->velocity(), a = c.structure->acceleration();
+    for (size_t k = 0; k < c.legWalls.size(); ++k)
+      row.insert(row.end(), {u[3 * k], u[3 * k + 1], v[3 * k], v[3 * k + 1], a[3 * k], a[3 * k + 1]});
     c.seriesT.push_back(sim.time());
-    c.seriesFx.push_back(wf[3 * k]);
-    c.seriesFz.push_back(wf[3 * k + 2]);
+    c.seriesFx.push_back(total.x);
+    c.seriesFz.push_back(total.z);
     c.seriesSx.push_back(support[0]);
   }
   const int firstSphere = c.idEnd() - c.nSpheres();
@@ -104,10 +134,18 @@ void replayRecord(CaseRun &c, const std::vector<double> &row) {
   };
   // Wall k's force is in the columns after the five of time, step, energy, speed and bonds.
   auto wallForce = [&](int wall, int q) { return row.at(size_t(5 + 3 * (wall - c.firstWall) + q)); };
-  if (c.structureWall >= 0) {
+  if (c.hasStructure()) {
+    std::vector<double> wf(size_t(3 * c.nWalls()));
+    for (int q = 0; q < 3 * c.nWalls(); ++q)
+      wf[size_t(q)] = row.at(size_t(5 + q));
+    const Vec3 total = structureLoad(c, wf);
+    for (size_t k = 0; k < c.legSeriesFx.size(); ++k) {
+      c.legSeriesFx[k].push_back(wallForce(c.legWalls[k], 0));
+      c.legSeriesFz[k].push_back(wallForce(c.legWalls[k], 2));
+    }
     c.seriesT.push_back(row[0]);
-    c.seriesFx.push_back(wallForce(c.structureWall, 0));
-    c.seriesFz.push_back(wallForce(c.structureWall, 2));
+    c.seriesFx.push_back(total.x);
+    c.seriesFz.push_back(total.z);
     c.seriesSx.push_back(named("structure_support_Fx_N"));
   }
   if (c.config.bending.present)

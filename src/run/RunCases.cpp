@@ -32,8 +32,8 @@ int runCases(CaseList &cases, const CheckpointData *checkpoint, const fs::path &
       return agreed;
   }
   for (auto &c : cases)
-    if (c->structureWall >= 0)
-      placeStructure(sim, c->structureWall, *c->structure, c->towing);
+    if (c->hasStructure())
+      placeStructure(sim, c->legWalls, *c->structure, c->towing);
   double wallBefore = 0.0; // wall time of the earlier parts of the run
   if (checkpoint) {        // the engine and every case exactly as they were at the checkpoint
     if (const int agreed = runStage(comm, [&] {

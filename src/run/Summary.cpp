@@ -81,6 +81,22 @@ void addStructureLoads(JsonObject &summary, const CaseRun &c) {
   addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesFz, tau), "_z", v);
   addLoadStatistics(summary, analyzeLoad(c.seriesT, c.seriesSx, tau), "_support", v);
   addIsoActions(summary, c.config); // the standard's actions on the same ice and cone, beside the DEM's
+  if (!c.jacket())
+    return;
+  // A jacket: the statistics above are of the whole structure (the sum of its legs' loads); each
+  // leg's own follow (the ISO actions are those of one leg's cone).
+  JsonObject legs;
+  for (size_t k = 0; k < c.legWalls.size(); ++k) {
+    JsonObject leg;
+    const StructureConfig &sc = c.config.structure;
+    leg.add("offset_m", std::vector<double>{sc.legX[k], sc.legY[k]})
+        .add("Fx_step_max_N", c.legStepMaxForce[k][0])
+        .add("Fz_step_max_N", c.legStepMaxForce[k][1]);
+    addLoadStatistics(leg, analyzeLoad(c.seriesT, c.legSeriesFx[k], tau), "", v);
+    addLoadStatistics(leg, analyzeLoad(c.seriesT, c.legSeriesFz[k], tau), "_z", v);
+    legs.add(c.scene.wallNames[c.legWalls[k] - c.firstWall], leg);
+  }
+  summary.add("legs_coupling", c.config.structure.coupling).add("legs", legs);
 }
 
 void addBendingResult(JsonObject &summary, const CaseRun &c) {
@@ -147,7 +163,7 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
       .add("kernel_seconds", run.kernels);
   if (!run.batchNames.empty())
     summary.add("batch_cases", run.batchNames).add("batch_particles", sim.particleCount());
-  if (c.structureWall >= 0)
+  if (c.hasStructure())
     addStructureLoads(summary, c);
   if (c.config.bending.present)
     addBendingResult(summary, c);
