@@ -44,7 +44,12 @@ def plot_history(run):
     tau = summary.get("analysis_smoothing_s", 0.0)
     for ax, key, label in [(axes[0], "structure_Fx_N", "Fx [N]"), (axes[1], "structure_Fz_N", "Fz [N]")]:
         if key in loads:
-            ax.plot(t, loads[key], lw=0.6, label="recorded")
+            ax.plot(t, loads[key], lw=0.6, label="recorded" if "legs" not in summary else "jacket (all legs)")
+            # A jacket: each leg's own load beside the whole's.
+            for leg in summary.get("legs", {}):
+                leg_key = leg + key[len("structure"):]
+                if leg_key in loads:
+                    ax.plot(t, loads[leg_key], lw=0.5, alpha=0.8, label=leg)
             w = int(round(tau / (t[1] - t[0]))) if len(t) > 1 and tau > 0 else 0
             if w > 1:
                 ax.plot(t, np.convolve(loads[key], np.ones(w) / w, mode="same"), lw=1.2,
