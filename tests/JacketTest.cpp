@@ -202,3 +202,29 @@ TEST(Jacket, TouchingLegsAndUnmatchedOffsetsAreRefused) {
     EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2) << set;
   }
 }
+
+// A jacket restarts as it ran: split during the ball's impact at a record (step 1000 of dt
+// 5.08e-5 s; deck coupling), the records and
+// each leg's statistics are those of the run in one piece.
+TEST(Jacket, SplitRunRecordsAsTheWholeOne) {
+  const fs::path toml = scratch() / "jacket_restart.toml";
+  std::ofstream(toml) << kJacket;
+  const std::string args = toml.string() + " --set structure.coupling=\"deck\"";
+  const fs::path whole = scratch() / "restart_whole", split = scratch() / "restart_split";
+  fs::remove_all(whole);
+  fs::remove_all(split);
+  ASSERT_TRUE(icedem::test::runQuiet(args, whole));
+  ASSERT_TRUE(icedem::test::runQuiet(args + " --set run.end_time=0.0508", split));
+  const std::string cmd = icedem::test::icedemBinary() + " run --restart " + split.string() +
+                          " --set run.end_time=0.12 -q > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(icedem::test::readFile(split / "loads.csv"), icedem::test::readFile(whole / "loads.csv"));
+  const std::string a = icedem::test::readFile(whole / "summary.json"),
+                    b = icedem::test::readFile(split / "summary.json");
+  for (const std::string leg : {"\"leg1\": {", "\"leg2\": {"})
+    for (const char *key : {"F0_N", "mean_N", "Fx_step_max_N", "F0_N_z"})
+      EXPECT_EQ(icedem::test::jsonNumber(b.substr(b.find(leg)), key),
+                icedem::test::jsonNumber(a.substr(a.find(leg)), key))
+          << leg << " " << key;
+  EXPECT_EQ(icedem::test::jsonNumber(b, "F0_N"), icedem::test::jsonNumber(a, "F0_N"));
+}

@@ -27,6 +27,12 @@ void saveRun(const Simulation &sim, const std::vector<std::unique_ptr<CaseRun>> 
     put("structure_a", c.structure->qddot());
     cp.doubles[key + "peak_wall_force"] = c.peakWallForce;
     cp.doubles[key + "step_max_force"] = c.stepMaxForce;
+    if (c.jacket()) { // each leg's |Fx|, |Fz| maxima in turn
+      std::vector<double> legs;
+      for (const auto &m : c.legStepMaxForce)
+        legs.insert(legs.end(), m.begin(), m.end());
+      cp.doubles[key + "leg_step_max_force"] = legs;
+    }
     cp.doubles[key + "peak_sphere_force"] = c.peakSphereForce;
     cp.doubles[key + "wall_force_sum"] = c.wallForceSum;
     cp.ints[key + "wall_force_steps"] = {c.wallForceSteps};
@@ -67,6 +73,11 @@ double restoreRun(Simulation &sim, const CheckpointData &checkpoint, std::vector
     c.peakWallForce = sized("peak_wall_force", size_t(c.nWalls()));
     if (checkpoint.doubles.count(key + "step_max_force")) // (absent from earlier checkpoints)
       c.stepMaxForce = sized("step_max_force", 2);
+    if (c.jacket()) {
+      const auto &legs = sized("leg_step_max_force", 2 * c.legWalls.size());
+      for (size_t l = 0; l < c.legWalls.size(); ++l)
+        c.legStepMaxForce[l] = {legs[2 * l], legs[2 * l + 1]};
+    }
     c.peakSphereForce = sized("peak_sphere_force", size_t(c.nSpheres()));
     c.wallForceSum = sized("wall_force_sum", size_t(3 * c.nWalls()));
     c.wallForceSteps = checkpoint.integer(key + "wall_force_steps");
