@@ -25,6 +25,7 @@
 #   hexcal    E10: the HSVA case at all four speeds on the hexagonal sheet with its bond strength
 #             scaled by 0.77 / 1.02 = 0.755, so that the sheet's flexural strength is the regular
 #             beam's (0.77 sigma_b) instead of 1.02 sigma_b; one batch of 4
+#   hexcal_bohai E10 on Bohai: both cones on that sheet (one batch of 2)
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -39,7 +40,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,31p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,32p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -75,6 +76,24 @@ batch() {
   [ -f "$out/experiments.csv" ] || python3 "$here/experiments_table.py" --header >"$out/experiments.csv"
   python3 "$here/experiments_table.py" "$out/$b" "$name" >>"$out/experiments.csv"
   return $rc
+}
+
+# four_speeds NAME PREFIX key=value ...: the HSVA case at its four speeds with the settings, one batch
+four_speeds() {
+  local b=$1 prefix=$2
+  shift 2
+  local list=() v
+  for v in 040 100 200 380; do
+    list+=("$(variant "${prefix}_v$v" "$cases/hsva/cone_v$v.toml" "$@" $hsnap)")
+  done
+  batch "$b" "${list[@]}"
+}
+# both_cones NAME SUFFIX key=value ...: both Bohai cones with the settings, one batch
+both_cones() {
+  local b=$1 suffix=$2
+  shift 2
+  batch "$b" "$(variant "upward_$suffix" "$cases/bohai/upward.toml" "$@")" \
+    "$(variant "downward_$suffix" "$cases/bohai/downward.toml" "$@")"
 }
 
 hsva=$cases/hsva/cone_v380.toml
@@ -121,29 +140,23 @@ contactlaw)
   batch v380_hertz "$(variant v380_hertz "$hsva" 'contact.model="hertz"' $hsnap)"
   ;;
 lattice)
-  list=()
-  for v in 040 100 200 380; do
-    list+=("$(variant "random_v$v" "$cases/hsva/cone_v$v.toml" 'plate.packing="random"' $hsnap)")
-  done
-  batch lattice_random "${list[@]}"
+  four_speeds lattice_random random 'plate.packing="random"'
   ;;
 lattice_bohai)
-  batch lattice_bohai "$(variant upward_random "$cases/bohai/upward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)" \
-    "$(variant downward_random "$cases/bohai/downward.toml" 'plate.packing="random"' run.snapshot_interval=2.0)"
+  both_cones lattice_bohai random 'plate.packing="random"' run.snapshot_interval=2.0
   ;;
 hexcal)
-  list=()
-  for v in 040 100 200 380; do
-    list+=("$(variant "hexcal_v$v" "$cases/hsva/cone_v$v.toml" 'plate.packing="hex"' bond.sigma_b_max=0.3775e6 $hsnap)")
-  done
-  batch hexcal "${list[@]}"
+  four_speeds hexcal hexcal 'plate.packing="hex"' bond.sigma_b_max=0.3775e6
+  ;;
+hexcal_bohai)
+  both_cones hexcal_bohai hexcal 'plate.packing="hex"' bond.sigma_b_max=0.3775e6 run.snapshot_interval=5.0
   ;;
 widthlow)
   batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
     'structure.position=[3.835, 2.1, 0.0]' $hsnap)"
   ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal, hexcal_bohai)" >&2
   exit 2
   ;;
 esac
