@@ -26,6 +26,8 @@
 #             scaled by 0.77 / 1.02 = 0.755, so that the sheet's flexural strength is the regular
 #             beam's (0.77 sigma_b) instead of 1.02 sigma_b; one batch of 4
 #   hexcal_bohai E10 on Bohai: both cones on that sheet (one batch of 2)
+#   boundary  E11: the HSVA case at 0.1 and 0.38 m/s with the sheet's back edge (x-) fixed and its
+#             side edges free, against the paper's fixed side edges (one batch of 2)
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -40,7 +42,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,32p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,34p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -151,12 +153,16 @@ hexcal)
 hexcal_bohai)
   both_cones hexcal_bohai hexcal 'plate.packing="hex"' bond.sigma_b_max=0.3775e6 run.snapshot_interval=5.0
   ;;
+boundary)
+  batch boundary "$(variant v100_back "$cases/hsva/cone_v100.toml" 'plate.fixed_edges=["x-"]' $hsnap)" \
+    "$(variant v380_back "$hsva" 'plate.fixed_edges=["x-"]' $hsnap)"
+  ;;
 widthlow)
   batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
     'structure.position=[3.835, 2.1, 0.0]' $hsnap)"
   ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal, hexcal_bohai)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal, hexcal_bohai, boundary)" >&2
   exit 2
   ;;
 esac
