@@ -18,10 +18,10 @@ void defineRecordColumns(CaseRun &c) {
         c.columns.push_back({std::string("structure") + q, "N"});
     c.columns.push_back({"structure_support_Fx_N", "N"});
     c.columns.push_back({"structure_support_Fy_N", "N"});
-    // Each leg's motion (one leg: the structure's).
+    // Each leg's motion, under its wall's name (one leg: "structure").
     for (int leg : c.legWalls)
       for (const char *q : {"ux", "uy", "vx", "vy", "ax", "ay"})
-        c.columns.push_back({(c.jacket() ? c.scene.wallNames[leg - c.firstWall] : std::string("structure")) + "_" + q +
+        c.columns.push_back({c.scene.wallNames[leg - c.firstWall] + "_" + q +
                                  (q[0] == 'u'   ? "_m"
                                   : q[0] == 'v' ? "_m_per_s"
                                                 : "_m_per_s2"),
