@@ -28,6 +28,9 @@
 #   hexcal_bohai E10 on Bohai: both cones on that sheet (one batch of 2)
 #   boundary  E11: the HSVA case at 0.1 and 0.38 m/s with the sheet's back edge (x-) fixed and its
 #             side edges free, against the paper's fixed side edges (one batch of 2)
+#   layers2   E12: the HSVA case at 0.1 and 0.38 m/s on two layers of 16 mm spheres through the
+#             32 mm thickness (simple cubic, the bonds' Young's modulus kept: K_n halved), whose
+#             flexural strength 0.736 sigma_b is the regular beam's (one batch of 2)
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -42,7 +45,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,34p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,37p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
@@ -157,12 +160,17 @@ boundary)
   batch boundary "$(variant v100_back "$cases/hsva/cone_v100.toml" 'plate.fixed_edges=["x-"]' $hsnap)" \
     "$(variant v380_back "$hsva" 'plate.fixed_edges=["x-"]' $hsnap)"
   ;;
+layers2)
+  two=(ice.diameter=0.016 plate.layers=2 ice.kn=1.3e7 $hsnap)
+  batch layers2 "$(variant v100_layers2 "$cases/hsva/cone_v100.toml" "${two[@]}")" \
+    "$(variant v380_layers2 "$hsva" "${two[@]}")"
+  ;;
 widthlow)
   batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
     'structure.position=[3.835, 2.1, 0.0]' $hsnap)"
   ;;
 *)
-  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal, hexcal_bohai, boundary)" >&2
+  echo "experiments.sh: unknown experiment '$name' (packing, strength, breaktest, bohai, seaice, contactlaw, lattice, lattice_bohai, widthlow, hexcal, hexcal_bohai, boundary, layers2)" >&2
   exit 2
   ;;
 esac
