@@ -30,7 +30,9 @@
 #             side edges free, against the paper's fixed side edges (one batch of 2)
 #   layers2   E12: the HSVA case at 0.1 and 0.38 m/s on two layers of 16 mm spheres through the
 #             32 mm thickness (simple cubic, the bonds' Young's modulus kept: K_n halved), whose
-#             flexural strength 0.736 sigma_b is the regular beam's (one batch of 2)
+#             flexural strength 0.736 sigma_b is the regular beam's (one batch of 2). Rule fixed
+#             before the runs: it is a candidate for every sheet if F0 rises from 0.1 to 0.38 m/s
+#             and at 0.38 m/s F0 and Fb fall within 20% of the tank and Fc within 50%
 #
 # DIR defaults to runs/experiments; END (simulated seconds) to each case's own end_time. Extra
 # settings for every case: ICEDEM_EXP_SET="key=value key=value" (for example plate.packing="cubic"
@@ -45,7 +47,7 @@ else
   icedem=$here/../build/icedem
   cases=$here/../cases
 fi
-[ $# -ge 1 ] || { sed -n 2,37p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,39p "${BASH_SOURCE[0]}"; exit 2; }
 name=$1
 shift
 out=runs/experiments
