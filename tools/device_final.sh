@@ -34,7 +34,7 @@ pack_bohai() { # at most 16 MiB a file: the batch's own files, then each cone an
 }
 
 if [ -n "$packs" ]; then
-  if [ -f /tmp/bohai/upward/checkpoint.h5 ]; then
+  if [ -f /tmp/bohai/checkpoint.h5 ]; then # a batch keeps one checkpoint for all its cases
     echo "continuing from /tmp/bohai on this node"
   else
     for t in "$packs"/bohai_*.tar.gz; do tar -C /tmp -xzf "$t"; done
