@@ -19,8 +19,24 @@
 // (square: twisting rigidity k_t = D (1 - nu) with nu = 0). For the random sheet the sum is the
 // affine value, an upper bound: its particles may turn and shift off the affine field.
 //
-// k of spheres. Each sphere floats with its centre a depth d below the waterline; lowered by dw it
-// displaces rho_w pi (r^2 - d^2) dw more, so k = rho_w g sum pi (r^2 - d^2) / area.
+// D of layers. A simple-cubic sheet of n layers a apart (z_l from the mid-plane) bent with the
+// sections plane (Kirchhoff: each particle moves by -z grad w and turns with the slope) stretches
+// its in-plane bonds by a z (n.K.n) and shears them by a z (t.K.n); its vertical bonds turn and
+// move as rigid pairs. With the axial and shear springs kn_bar A and ks_bar A of a bond:
+//   D = sum_l (kn_bar A z_l^2 + k_b)      (bending about the rows, no coupling: D_12 = 0)
+//   H = sum_l (ks_bar A z_l^2 + k_t)      (twisting, H = D_12 + 2 D_66)
+// one layer: D = H = k_b; two layers (z = +-a/2, A a^2 = 16 I): D = 10 k_b, H = 6 k_b, so the
+// two-layer sheet is orthotropic with a softer twist. A point load on an orthotropic plate on
+// water deflects it by w0 = (P / 4 pi^2) int dxi deta / (k + D (xi^4 + eta^4) + 2 H xi^2 eta^2),
+// which in polar wavenumbers is
+//   w0 = (P / 16 pi) int_0^2pi dphi / sqrt(k D_phi),   D_phi = D + (H - D) sin^2(2 phi) / 2,
+// Hertz's P / (8 sqrt(k D)) when H = D. (This D is the affine value, an upper bound, as for the
+// random sheet: the vertical bonds' shear under the plate's transverse shear adds compliance of
+// order (h / l)^2.)
+//
+// k of spheres. Each sphere the waterline cuts floats with its centre a depth d below it (|d| < r);
+// lowered by dw it displaces rho_w pi (r^2 - d^2) dw more, so k = rho_w g sum pi (r^2 - d^2) / area
+// over those spheres (of a sheet of two layers, the upper layer's).
 #include "TestScenes.hpp"
 #include "src/config/CaseConfig.hpp"
 #include "src/geometry/Builders.hpp"
@@ -31,22 +47,64 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <tuple>
+#include <utility>
 
 using namespace icedem;
 
 namespace {
 
 struct PlateMeasure {
-  double D = 0, k = 0, l = 0, w0Analytic = 0, w0 = 0, lFromProfile = 0;
+  double D = 0, H = 0, k = 0, l = 0, w0Analytic = 0, w0 = 0, lFromProfile = 0;
   int particles = 0;
 };
 
+/// The waterplane area of a floating sheet: sum of pi (r^2 - d^2) over the spheres the waterline
+/// cuts (see the file comment).
+double waterplane(const Scene &s) {
+  double wp = 0.0;
+  for (const auto &q : s.particles) {
+    const double d = -q.x.z; // centre below the waterline
+    if (std::fabs(d) < q.radius)
+      wp += M_PI * (q.radius * q.radius - d * d);
+  }
+  return wp;
+}
+
+/// D and H of a simple-cubic sheet of `layers` layers (see the file comment).
+std::pair<double, double> cubicLayersRigidity(const Scene &s, const SimParams &p, int layers) {
+  const double r = s.particles[0].radius, a = 2.0 * r;
+  const BondSection sec = bondSection(p.bond, r, r);
+  const double kb = sec.knBar * sec.I, kt = p.bond.ksRatio * sec.knBar * sec.J;
+  double D = 0.0, H = 0.0;
+  for (int l = 0; l < layers; ++l) {
+    const double z = (l - 0.5 * (layers - 1)) * a;
+    D += sec.knBar * sec.A * z * z + kb;
+    H += sec.ksBar * sec.A * z * z + kt;
+  }
+  return {D, H};
+}
+
+/// The orthotropic point-load deflection per unit load (see the file comment), by the midpoint
+/// rule over phi (the integrand is smooth and periodic: 720 points converge to 1e-12).
+double orthotropicW0PerLoad(double k, double D, double H) {
+  const int n = 720;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const double phi = (i + 0.5) * 2.0 * M_PI / n, s2 = std::sin(2.0 * phi);
+    sum += 1.0 / std::sqrt(k * (D + (H - D) * 0.5 * s2 * s2));
+  }
+  return sum * (2.0 * M_PI / n) / (16.0 * M_PI);
+}
+
 /// A floating sheet of 0.1 m spheres (K_n 3e6 N/m, K_s / K_n = 0.5) on fresh water, its bonds and
-/// the water damping its ringing (bond damping ratio 0.3, drag coefficient 2).
-CaseConfig floatingSheet(const std::string &packing) {
+/// the water damping its ringing (bond damping ratio 0.3, drag coefficient 2). Two layers take a
+/// tenth of the stiffness, so that their D = 10 k_b is the single layer's and the sheet the same size.
+CaseConfig floatingSheet(const std::string &packing, int layers = 1) {
   CaseConfig c;
   c.ice.diameter = 0.1;
-  c.ice.kn = 3.0e6;
+  c.ice.kn = layers == 1 ? 3.0e6 : 3.0e6 / 10.0;
+  c.plate.layers = layers;
   c.ice.ksRatio = 0.5;
   c.bond.dampingRatio = 0.3;
   c.water.present = true;
@@ -76,10 +134,10 @@ double latticeRigidity(const std::string &packing, const Scene &s, const SimPara
   return sum / area;
 }
 
-PlateMeasure pointLoadOnFloatingSheet(const std::string &packing) {
+PlateMeasure pointLoadOnFloatingSheet(const std::string &packing, int layers = 1) {
   // A sheet of 0.1 m spheres whose characteristic length is about 8 diameters: K_n = 3e6 N/m
   // gives the hexagonal lattice D = 3.25 kN m and l = 0.81 m on fresh water.
-  CaseConfig c = floatingSheet(packing);
+  CaseConfig c = floatingSheet(packing, layers);
   c.bond.sigmaBMax = 1e12; // no bond may break: the plate is elastic
   const double r = 0.5 * c.ice.diameter;
   // First pass on a small sheet for D and k, then the sheet 8 l wide.
@@ -90,23 +148,22 @@ PlateMeasure pointLoadOnFloatingSheet(const std::string &packing) {
     const Scene s = buildScene(c);
     const SimParams p = buildParams(c, s);
     const double area = side * side;
-    double wp = 0.0;
-    for (const auto &q : s.particles) {
-      const double d = -q.x.z; // centre below the waterline
-      wp += M_PI * (q.radius * q.radius - d * d);
-    }
-    m.k = c.water.density * 9.81 * wp / area;
-    m.D = latticeRigidity(packing, s, p, area);
+    m.k = c.water.density * 9.81 * waterplane(s) / area;
+    if (layers == 1)
+      m.D = m.H = latticeRigidity(packing, s, p, area);
+    else
+      std::tie(m.D, m.H) = cubicLayersRigidity(s, p, layers);
     m.l = std::pow(m.D / m.k, 0.25);
   }
   Scene s = buildScene(c);
   SimParams p = buildParams(c, s);
   // The centre particle, and a heavy ball resting on it (touching, at rest).
   const Vec3 mid{0.5 * c.plate.length, 0.5 * c.plate.width, 0.0};
-  int centre = 0;
+  int centre = 0; // the top particle nearest the centre
   for (size_t i = 0; i < s.particles.size(); ++i) {
     const Vec3 a = s.particles[i].x - mid, b = s.particles[centre].x - mid;
-    if (a.x * a.x + a.y * a.y < b.x * b.x + b.y * b.y)
+    const double da = a.x * a.x + a.y * a.y, db = b.x * b.x + b.y * b.y;
+    if (da < db || (da == db && a.z > b.z))
       centre = int(i);
   }
   const SceneParticle &cp = s.particles[centre];
@@ -114,7 +171,7 @@ PlateMeasure pointLoadOnFloatingSheet(const std::string &packing) {
   const double ballDensity = P / 9.81 / (4.0 / 3.0 * M_PI * ballR * ballR * ballR);
   s.particles.push_back(test::sphere({cp.x.x, cp.x.y, cp.x.z + cp.radius + ballR}, {}, ballR, ballDensity));
   m.particles = int(s.particles.size()) - 1;
-  m.w0Analytic = P / (8.0 * std::sqrt(m.k * m.D));
+  m.w0Analytic = layers == 1 ? P / (8.0 * std::sqrt(m.k * m.D)) : P * orthotropicW0PerLoad(m.k, m.D, m.H);
 
   Simulation sim(p, s);
   const HostParticles start = sim.hostParticles();
@@ -178,6 +235,21 @@ void expectHertzPlate(const std::string &packing) {
 TEST(FloatingPlate, HexSheetDeflectsAsHertzPlate) { expectHertzPlate("hex"); }
 TEST(FloatingPlate, CubicSheetDeflectsAsHertzPlate) { expectHertzPlate("cubic"); }
 TEST(FloatingPlate, RandomSheetDeflectsAsHertzPlate) { expectHertzPlate("random"); }
+// Two layers: the affine D and H are upper bounds of the lattice's stiffness (the Kirchhoff field
+// is one the sheet may take; the one it takes has no more energy), so the sheet deflects at least
+// the orthotropic plate's w0, less the 2% that the measure reads below the static value on the
+// single layers (their w0 comes out 1-2% above, never below). It deflects more: 2.756 mm against
+// 2.374 mm (+16%, 2-core x86-64, OpenMP). Estimates of what the affine field leaves out: the
+// layers slide on their vertical bonds at waves shorter than about a (+4.5% on the integral for
+// w0) and the plate's transverse shear (+3.6%); the rest is not accounted for, so the test bounds
+// w0 from below only. The strength, which the model rules use, is checked to 1% by the edge load.
+TEST(FloatingPlate, TwoLayerCubicSheetIsNoStifferThanItsOrthotropicPlate) {
+  const PlateMeasure m = pointLoadOnFloatingSheet("cubic", 2);
+  std::printf("floating plate (cubic, 2 layers): %d particles, D = %.1f N m, H = %.1f N m, k = %.0f N/m^3, "
+              "l = %.3f m; w0 = %.4f mm against the affine orthotropic plate's %.4f mm (%+.1f%%)\n",
+              m.particles, m.D, m.H, m.k, m.l, 1e3 * m.w0, 1e3 * m.w0Analytic, 100.0 * (m.w0 / m.w0Analytic - 1.0));
+  EXPECT_GE(m.w0, 0.98 * m.w0Analytic);
+}
 
 // A floating strip loaded along its free edge breaks where Hetenyi's semi-infinite beam on an
 // elastic foundation has its largest moment. An edge line load q gives
@@ -189,6 +261,10 @@ TEST(FloatingPlate, RandomSheetDeflectsAsHertzPlate) { expectHertzPlate("random"
 // per width is m_f = D kappa_f = D sigma_b I / (R k_b a):
 //   square:  m_f = sigma_b I / (R a)            (D = k_b; sigma_f = 6 m_f / h^2 = 0.589 sigma_b)
 //   hexagonal: m_f = sqrt(3) sigma_b I / (R a)  (D = sqrt(3) k_b; sigma_f = 1.02 sigma_b)
+//   two cubic layers: the outer layer's bonds along x carry kn_bar a kappa (a / 2) axially and
+//   kn_bar a kappa R in bending, so kappa_f = sigma_b / (kn_bar a^2) and
+//            m_f = 10 sigma_b I / a^2          (D = 10 k_b; sigma_f = 6 m_f / (2a)^2 = 0.736 sigma_b,
+//                                               the regular bending beam's 0.75-0.79 sigma_b)
 // and the strip breaks at q_f = m_f / (0.4559 l). The shear of the bonds near the edge adds
 // tau = q a / A, 5% of the bending stress there and zero where the moment peaks.
 //
@@ -204,18 +280,20 @@ struct EdgeBreak {
   double qMeasured = 0, qAnalytic = 0, xBreak = 0, xAnalytic = 0;
 };
 
-EdgeBreak edgeLoadedStrip(const std::string &packing) {
-  CaseConfig c = floatingSheet(packing);
-  c.bond.sigmaBMax = 1430.0; // Pa: the strip breaks at an edge deflection of about 3 mm
-  c.plate.length = 3.2;      // four characteristic lengths
+EdgeBreak edgeLoadedStrip(const std::string &packing, int layers = 1) {
+  CaseConfig c = floatingSheet(packing, layers);
+  // Pa: the strip breaks at an edge deflection of about 3 mm (two layers: a tenth of the stiffness
+  // and twice the lever arm, so a fifth of the strength for the same deflection)
+  c.bond.sigmaBMax = layers == 1 ? 1430.0 : 1430.0 / 5.0;
+  c.plate.length = 3.2; // four characteristic lengths
   c.plate.width = 0.4;
   const double r = 0.5 * c.ice.diameter, a = c.ice.diameter;
   Scene probe = buildScene(c);
   const SimParams p0 = buildParams(c, probe);
   // D, k and l of the lattice as in the point-load test.
-  double wp = 0.0, xMin = 1e9, yMin = 1e9, yMax = -1e9, zTop = -1e9;
+  const double wp = waterplane(probe);
+  double xMin = 1e9, yMin = 1e9, yMax = -1e9, zTop = -1e9;
   for (const auto &q : probe.particles) {
-    wp += M_PI * (q.radius * q.radius - q.x.z * q.x.z);
     xMin = std::min(xMin, q.x.x);
     yMin = std::min(yMin, q.x.y);
     yMax = std::max(yMax, q.x.y);
@@ -223,11 +301,14 @@ EdgeBreak edgeLoadedStrip(const std::string &packing) {
   }
   const double area = c.plate.length * c.plate.width;
   const double k = c.water.density * 9.81 * wp / area;
-  const double D = latticeRigidity(packing, probe, p0, area);
+  const double D =
+      layers == 1 ? latticeRigidity(packing, probe, p0, area) : cubicLayersRigidity(probe, p0, layers).first;
   const double l = std::pow(D / k, 0.25);
   const BondSection sec = bondSection(p0.bond, r, r);
-  const double kb = sec.knBar * sec.I;
-  const double mf = D * p0.bond.sigmaB * sec.I / (sec.R * kb * a);
+  // The bonds along x of the outer layer (z_out = (n - 1) a / 2 from the mid-plane) fail first:
+  // kn_bar a kappa z_out (axial) + kn_bar a kappa R (bending) = sigma_b.
+  const double zOut = 0.5 * (layers - 1) * a;
+  const double mf = D * p0.bond.sigmaB / (sec.knBar * a * (zOut + sec.R));
   EdgeBreak out;
   out.qAnalytic = mf / (0.4559 * l);
   out.xAnalytic = M_PI / 4.0 * std::sqrt(2.0) * l;
@@ -273,12 +354,13 @@ EdgeBreak edgeLoadedStrip(const std::string &packing) {
   return out;
 }
 
-void expectEdgeBreak(const std::string &packing) {
-  const EdgeBreak b = edgeLoadedStrip(packing);
-  std::printf("edge-loaded strip (%s): breaks at q = %.3f N/m against m_f / (0.4559 l) = %.3f N/m (%+.1f%%), "
-              "%.3f m from the edge against pi l / (2 sqrt 2) = %.3f m\n",
-              packing.c_str(), b.qMeasured, b.qAnalytic, 100.0 * (b.qMeasured / b.qAnalytic - 1.0), b.xBreak,
-              b.xAnalytic);
+void expectEdgeBreak(const std::string &packing, int layers = 1) {
+  const EdgeBreak b = edgeLoadedStrip(packing, layers);
+  std::printf(
+      "edge-loaded strip (%s, %d layer(s)): breaks at q = %.3f N/m against m_f / (0.4559 l) = %.3f N/m (%+.1f%%), "
+      "%.3f m from the edge against pi l / (2 sqrt 2) = %.3f m\n",
+      packing.c_str(), layers, b.qMeasured, b.qAnalytic, 100.0 * (b.qMeasured / b.qAnalytic - 1.0), b.xBreak,
+      b.xAnalytic);
   EXPECT_NEAR(b.qMeasured, b.qAnalytic, 0.10 * b.qAnalytic);
   // The crack runs across the strip between the two rows either side of the largest moment.
   EXPECT_NEAR(b.xBreak, b.xAnalytic, 0.1);
@@ -288,6 +370,7 @@ void expectEdgeBreak(const std::string &packing) {
 
 TEST(FloatingPlate, EdgeLoadedCubicStripBreaksAtItsOwnStrength) { expectEdgeBreak("cubic"); }
 TEST(FloatingPlate, EdgeLoadedHexStripBreaksAtItsOwnStrength) { expectEdgeBreak("hex"); }
+TEST(FloatingPlate, EdgeLoadedTwoLayerCubicStripBreaksAtItsOwnStrength) { expectEdgeBreak("cubic", 2); }
 
 // The random plate has no analytic moment capacity: its bonds run in every direction (those
 // oblique to the crack bend less per unit curvature and carry the moment on shorter arms) and
