@@ -34,6 +34,15 @@
 // random sheet: the vertical bonds' shear under the plate's transverse shear adds compliance of
 // order (h / l)^2.)
 //
+// Hexagonal layers in cylindrical bending (K = kappa e_x e_x, no strain across): a layer at z is
+// strained affinely by eps = z kappa along x (each particle a centre of symmetry, so the affine
+// field is in equilibrium, and the particles do not turn about z). Its bonds at 0, 60 and 120 deg
+// stretch by a eps cos^2(theta) and shear by a eps cos(theta) sin(theta): per particle (area
+// sqrt(3) a^2 / 2) the energy is (a eps)^2 (kn (9/8) + ks (3/8)) / 2, so the layer's in-plane
+// modulus is C11 = (9 kn + 3 ks) / (4 sqrt 3), kn = kn_bar A, ks = ks_bar A, and
+//   D = sum_l (C11 z_l^2 + sqrt(3) (3 k_b + k_t) / 4);
+// two layers (K_s / K_n = 0.5): D = (21 / (8 sqrt 3)) kn a^2 / 2 + 2 sqrt(3) k_b = 15.59 k_b.
+//
 // k of spheres. Each sphere the waterline cuts floats with its centre a depth d below it (|d| < r);
 // lowered by dw it displaces rho_w pi (r^2 - d^2) dw more, so k = rho_w g sum pi (r^2 - d^2) / area
 // over those spheres (of a sheet of two layers, the upper layer's).
@@ -85,6 +94,21 @@ std::pair<double, double> cubicLayersRigidity(const Scene &s, const SimParams &p
   return {D, H};
 }
 
+/// D of a hexagonal sheet of `layers` layers in cylindrical bending (see the file comment).
+double hexLayersRigidity(const Scene &s, const SimParams &p, int layers) {
+  const double r = s.particles[0].radius, a = 2.0 * r;
+  const BondSection sec = bondSection(p.bond, r, r);
+  const double kb = sec.knBar * sec.I, kt = p.bond.ksRatio * sec.knBar * sec.J;
+  const double kn = sec.knBar * sec.A, ks = sec.ksBar * sec.A;
+  const double c11 = (9.0 * kn + 3.0 * ks) / (4.0 * std::sqrt(3.0)); // in-plane, per unit strain
+  double D = 0.0;
+  for (int l = 0; l < layers; ++l) {
+    const double z = (l - 0.5 * (layers - 1)) * a;
+    D += c11 * z * z + std::sqrt(3.0) * (3.0 * kb + kt) / 4.0;
+  }
+  return D;
+}
+
 /// The orthotropic point-load deflection per unit load (see the file comment), by the midpoint
 /// rule over phi (the integrand is smooth and periodic: 720 points converge to 1e-12).
 double orthotropicW0PerLoad(double k, double D, double H) {
@@ -97,13 +121,17 @@ double orthotropicW0PerLoad(double k, double D, double H) {
   return sum * (2.0 * M_PI / n) / (16.0 * M_PI);
 }
 
+/// D of two layers over D of one at the same K_n: square 10 k_b / k_b, hexagonal
+/// 15.59 k_b / (sqrt(3) k_b) = 9.0 (see the file comment and hexLayersRigidity).
+double twoLayerSoftening(const std::string &packing) { return packing == "hex" ? 9.0 : 10.0; }
+
 /// A floating sheet of 0.1 m spheres (K_n 3e6 N/m, K_s / K_n = 0.5) on fresh water, its bonds and
-/// the water damping its ringing (bond damping ratio 0.3, drag coefficient 2). Two layers take a
-/// tenth of the stiffness, so that their D = 10 k_b is the single layer's and the sheet the same size.
+/// the water damping its ringing (bond damping ratio 0.3, drag coefficient 2). Two layers take
+/// K_n / twoLayerSoftening(packing), so that their D is the single layer's and the sheet the same size.
 CaseConfig floatingSheet(const std::string &packing, int layers = 1) {
   CaseConfig c;
   c.ice.diameter = 0.1;
-  c.ice.kn = layers == 1 ? 3.0e6 : 3.0e6 / 10.0;
+  c.ice.kn = layers == 1 ? 3.0e6 : 3.0e6 / twoLayerSoftening(packing);
   c.plate.layers = layers;
   c.ice.ksRatio = 0.5;
   c.bond.dampingRatio = 0.3;
@@ -282,9 +310,10 @@ struct EdgeBreak {
 
 EdgeBreak edgeLoadedStrip(const std::string &packing, int layers = 1) {
   CaseConfig c = floatingSheet(packing, layers);
-  // Pa: the strip breaks at an edge deflection of about 3 mm (two layers: a tenth of the stiffness
-  // and twice the lever arm, so a fifth of the strength for the same deflection)
-  c.bond.sigmaBMax = layers == 1 ? 1430.0 : 1430.0 / 5.0;
+  // Pa: the strip breaks at an edge deflection of about 3 mm (two layers: the stiffness divided by
+  // twoLayerSoftening and twice the lever arm, so 2 / twoLayerSoftening of the strength for the
+  // same deflection)
+  c.bond.sigmaBMax = layers == 1 ? 1430.0 : 1430.0 * 2.0 / twoLayerSoftening(packing);
   c.plate.length = 3.2; // four characteristic lengths
   c.plate.width = 0.4;
   const double r = 0.5 * c.ice.diameter, a = c.ice.diameter;
@@ -301,8 +330,9 @@ EdgeBreak edgeLoadedStrip(const std::string &packing, int layers = 1) {
   }
   const double area = c.plate.length * c.plate.width;
   const double k = c.water.density * 9.81 * wp / area;
-  const double D =
-      layers == 1 ? latticeRigidity(packing, probe, p0, area) : cubicLayersRigidity(probe, p0, layers).first;
+  const double D = layers == 1 ? latticeRigidity(packing, probe, p0, area)
+                               : (packing == "hex" ? hexLayersRigidity(probe, p0, layers)
+                                                   : cubicLayersRigidity(probe, p0, layers).first);
   const double l = std::pow(D / k, 0.25);
   const BondSection sec = bondSection(p0.bond, r, r);
   // The bonds along x of the outer layer (z_out = (n - 1) a / 2 from the mid-plane) fail first:
@@ -371,6 +401,12 @@ void expectEdgeBreak(const std::string &packing, int layers = 1) {
 TEST(FloatingPlate, EdgeLoadedCubicStripBreaksAtItsOwnStrength) { expectEdgeBreak("cubic"); }
 TEST(FloatingPlate, EdgeLoadedHexStripBreaksAtItsOwnStrength) { expectEdgeBreak("hex"); }
 TEST(FloatingPlate, EdgeLoadedTwoLayerCubicStripBreaksAtItsOwnStrength) { expectEdgeBreak("cubic", 2); }
+// Two hexagonal layers: their bonds along x in the outer layer fail first, as in the square
+// layers (those at +-60 deg stretch a quarter as much), so m_f = D sigma_b / (kn_bar a^2) with
+// D = 15.59 k_b: sigma_f = 6 m_f / (2a)^2 = 1.148 sigma_b. (Unlike the square layers, these couple
+// the two directions, C12 = sqrt(3) (kn - ks) / 4: the narrow strip, free to curve across, has
+// D - D12^2 / D = 1.2% less, inside the tolerance.)
+TEST(FloatingPlate, EdgeLoadedTwoLayerHexStripBreaksAtItsOwnStrength) { expectEdgeBreak("hex", 2); }
 
 // The random plate has no analytic moment capacity: its bonds run in every direction (those
 // oblique to the crack bend less per unit curvature and carry the moment on shorter arms) and
