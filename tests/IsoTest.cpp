@@ -215,6 +215,22 @@ TEST(Iso, InputsOutsideTheFormulasAreRefused) {
   }
 }
 
+// The lattice factors in closed form (the floating-plate tests check the same lattices break
+// at them): one square layer 3 pi lambda^3 / 16, one hexagonal sqrt(3) times that, two square
+// layers 15 pi / 64, two hexagonal 27 sqrt(3) pi / 128.
+TEST(Iso, LatticeFlexuralFactorsOfOneAndTwoLayers) {
+  EXPECT_NEAR(icedem::latticeFlexuralFactor("cubic", 1, 1.0, 0.5), 3.0 * kPi / 16.0, 1e-14);
+  EXPECT_NEAR(icedem::latticeFlexuralFactor("cubic", 1, 0.8, 0.5), 3.0 * kPi * 0.512 / 16.0, 1e-14);
+  EXPECT_NEAR(icedem::latticeFlexuralFactor("hex", 1, 1.0, 0.5), std::sqrt(3.0) * 3.0 * kPi / 16.0, 1e-14);
+  EXPECT_NEAR(icedem::latticeFlexuralFactor("cubic", 2, 1.0, 0.5), 15.0 * kPi / 64.0, 1e-14);
+  EXPECT_NEAR(icedem::latticeFlexuralFactor("hex", 2, 1.0, 0.5), 27.0 * std::sqrt(3.0) * kPi / 128.0, 1e-14);
+  // n square layers: D = kn a^2 n (n^2 - 1) / 12 + n k_b and z_out + R = n a / 2 give
+  // pi (4 n^2 - 1) / (16 n^2), which tends to the continuum's A / a^2 = pi / 4 (the regular
+  // bending beam's 0.75-0.79)
+  for (int n : {3, 4, 8})
+    EXPECT_NEAR(icedem::latticeFlexuralFactor("cubic", n, 1.0, 0.5), kPi * (4.0 * n * n - 1.0) / (16.0 * n * n), 1e-14);
+}
+
 TEST(Iso, CaseInputsComeFromTheCase) {
   const auto c = icedem::loadCase(icedem::test::sourceDir() + "/cases/bohai/upward.toml", {});
   const auto ic = icedem::isoCaseInputs(c);

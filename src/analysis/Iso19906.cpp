@@ -140,14 +140,33 @@ RalstonActions ralstonActions(const IsoInputs &in) {
   return r;
 }
 
+double latticeFlexuralFactor(const std::string &packing, int layers, double lambda, double ksRatio) {
+  // Bonds of radius R = lambda a / 2 between spheres a apart (kn_bar = 1: it cancels).
+  const double R = 0.5 * lambda, A = kPi * R * R, I = 0.25 * kPi * R * R * R * R, J = 2.0 * I;
+  const double kn = A, ks = ksRatio * A, kb = I, kt = ksRatio * J;
+  const bool hex = packing == "hex";
+  // In-plane modulus of a layer strained along x (square: its bonds along x; hexagonal: the
+  // affine strain of its 0 / 60 / 120 deg bonds) and the rigidity of its bonds' own bending.
+  const double c11 = hex ? (9.0 * kn + 3.0 * ks) / (4.0 * std::sqrt(3.0)) : kn;
+  const double dBend = hex ? std::sqrt(3.0) * (3.0 * kb + kt) / 4.0 : kb;
+  double D = 0.0;
+  for (int l = 0; l < layers; ++l) {
+    const double z = l - 0.5 * (layers - 1);
+    D += c11 * z * z + dBend;
+  }
+  // The outer layer's bonds along x fail first: sigma_b = kn_bar a kappa (z_out + R).
+  const double zOut = 0.5 * (layers - 1);
+  const double mf = D / (zOut + R); // per sigma_b
+  const double h = layers;
+  return 6.0 * mf / (h * h);
+}
+
 double sheetFlexuralStrength(const CaseConfig &c, std::string *source) {
   if (!c.plate.present)
     throw ConfigError("iso: the case has no [plate]: give the ice's flexural strength (--flexural-strength)");
-  if (c.plate.layers != 1 || c.plate.packing == "random")
-    throw ConfigError("iso: the flexural strength of a " + c.plate.packing + " sheet of " +
-                      std::to_string(c.plate.layers) +
-                      " layer(s) has no formula in icedem (only one layer, cubic or hex, has): give it with "
-                      "--flexural-strength");
+  if (c.plate.packing == "random")
+    throw ConfigError("iso: the flexural strength of a random sheet has no formula in icedem (its bonds run in "
+                      "every direction): give it with --flexural-strength");
   double sigmaB = c.bond.sigmaBMax;
   std::string how = "bond strength sigma_b_max " + num(c.bond.sigmaBMax) + " Pa";
   if (c.bond.salinity >= 0.0) {
@@ -155,15 +174,12 @@ double sheetFlexuralStrength(const CaseConfig &c, std::string *source) {
     sigmaB *= brineStrengthReduction(vb);
     how += " x exp(-4.29 sqrt(v_b)) at v_b = " + num(vb) + " = " + num(sigmaB) + " Pa";
   }
-  const double lambda = c.bond.radiusRatio;
-  double factor = 3.0 * kPi * lambda * lambda * lambda / 16.0; // square lattice: 6 m_f / h^2
-  std::string lattice = "square (cubic) lattice 3 pi lambda^3 / 16 = " + num(factor);
-  if (c.plate.packing == "hex") {
-    factor *= std::sqrt(3.0);
-    lattice = "hexagonal lattice sqrt(3) x 3 pi lambda^3 / 16 = " + num(factor);
-  }
+  const double factor = latticeFlexuralFactor(c.plate.packing, c.plate.layers, c.bond.radiusRatio, c.ice.ksRatio);
+  const std::string lattice = std::string(c.plate.packing == "hex" ? "hexagonal" : "square (cubic)") +
+                              " lattice factor " + num(factor) + " of " + std::to_string(c.plate.layers) +
+                              " layer(s) of spheres (6 m_f / h^2, docs/model.md)";
   if (source)
-    *source = how + ", times the " + lattice + " of one layer of spheres";
+    *source = how + ", times the " + lattice;
   return factor * sigmaB;
 }
 
