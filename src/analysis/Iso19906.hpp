@@ -101,18 +101,18 @@ struct IsoCase {
   double faceHeight = 0.0;    ///< height (depth) of the cone face from the waterline to D_T [m]
 };
 
-/// The flexural strength of the case's sheet [Pa]: the bond strength (brine-reduced where the
-/// case gives a salinity) times the lattice factor of one layer of spheres, 3 pi lambda^3 / 16
-/// (square lattice) or sqrt(3) times that (hexagonal). Throws ConfigError for a sheet whose
-/// strength has no such formula (random packing, several layers, no plate). `source` gets a
-/// one-line account.
-/// \brief sigma_f / sigma_b of a lattice sheet (`packing` "cubic" or "hex", `layers` layers of
-/// spheres through the thickness, bond radius ratio lambda, K_s / K_n = ksRatio): 6 m_f / h^2 with
-/// m_f the moment per width at which the outer layer's bonds along x reach sigma_b, from the
-/// lattice's rigidity D = sum over layers (C11 z^2 + the bonds' own bending). One square layer:
-/// 3 pi lambda^3 / 16; n (lambda 1): pi (4 n^2 - 1) / (16 n^2), two 15 pi / 64; hexagonal: sqrt(3) times that for one
-/// layer (K_s / K_n 0.5), 27 sqrt(3) pi / 128 for two (derivations in tests/FloatingPlateTest.cpp).
+/// sigma_f / sigma_b of a lattice sheet (`packing` "cubic" or "hex", `layers` layers of spheres
+/// through the thickness, bond radius ratio lambda, K_s / K_n = ksRatio): 6 m_f / h^2, m_f the
+/// moment per width at which the outer layer's bonds along x reach sigma_b, from the lattice's
+/// rigidity D = sum over layers (C11 z^2 + the bonds' own bending). Square: 3 pi lambda^3 / 16 for
+/// one layer, pi (4 n^2 - 1) / (16 n^2) for n (lambda 1; two: 15 pi / 64). Hexagonal: sqrt(3)
+/// times the square one for one layer (K_s / K_n 0.5), 27 sqrt(3) pi / 128 for two. Derivations
+/// in tests/FloatingPlateTest.cpp, which checks that those sheets break at them.
 double latticeFlexuralFactor(const std::string &packing, int layers, double lambda, double ksRatio);
+
+/// The flexural strength of the case's sheet [Pa]: the bond strength (brine-reduced where the
+/// case gives a salinity) times latticeFlexuralFactor. Throws ConfigError for a sheet whose
+/// strength has no such formula (random packing, no plate). `source` gets a one-line account.
 double sheetFlexuralStrength(const CaseConfig &c, std::string *source = nullptr);
 
 /// The inputs of both methods from a case with an upward or downward cone. Throws ConfigError
