@@ -47,6 +47,7 @@
 // lowered by dw it displaces rho_w pi (r^2 - d^2) dw more, so k = rho_w g sum pi (r^2 - d^2) / area
 // over those spheres (of a sheet of two layers, the upper layer's).
 #include "TestScenes.hpp"
+#include "src/analysis/Iso19906.hpp"
 #include "src/config/CaseConfig.hpp"
 #include "src/geometry/Builders.hpp"
 #include "src/physics/CaseLaws.hpp"
@@ -306,6 +307,7 @@ namespace {
 
 struct EdgeBreak {
   double qMeasured = 0, qAnalytic = 0, xBreak = 0, xAnalytic = 0;
+  double mf = 0, mfIso = 0; // the moment capacity derived here, and icedem iso's sigma_f h^2 / 6
 };
 
 EdgeBreak edgeLoadedStrip(const std::string &packing, int layers = 1) {
@@ -340,6 +342,11 @@ EdgeBreak edgeLoadedStrip(const std::string &packing, int layers = 1) {
   const double zOut = 0.5 * (layers - 1) * a;
   const double mf = D * p0.bond.sigmaB / (sec.knBar * a * (zOut + sec.R));
   EdgeBreak out;
+  out.mf = mf;
+  const double thickness = layers * a;
+  if (packing != "random")
+    out.mfIso = latticeFlexuralFactor(packing, layers, c.bond.radiusRatio, c.ice.ksRatio) * p0.bond.sigmaB * thickness *
+                thickness / 6.0;
   out.qAnalytic = mf / (0.4559 * l);
   out.xAnalytic = M_PI / 4.0 * std::sqrt(2.0) * l;
   // The loader over the edge column (x = xMin), just clear of it, across the whole strip.
@@ -392,6 +399,8 @@ void expectEdgeBreak(const std::string &packing, int layers = 1) {
       packing.c_str(), layers, b.qMeasured, b.qAnalytic, 100.0 * (b.qMeasured / b.qAnalytic - 1.0), b.xBreak,
       b.xAnalytic);
   EXPECT_NEAR(b.qMeasured, b.qAnalytic, 0.10 * b.qAnalytic);
+  // the flexural strength icedem iso and the summaries take for this sheet is the one it breaks at
+  EXPECT_NEAR(b.mfIso, b.mf, 1e-9 * b.mf);
   // The crack runs across the strip between the two rows either side of the largest moment.
   EXPECT_NEAR(b.xBreak, b.xAnalytic, 0.1);
 }
