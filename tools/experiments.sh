@@ -95,6 +95,14 @@ four_speeds() {
   done
   batch "$b" "${list[@]}"
 }
+# two_speeds NAME SUFFIX key=value ...: the HSVA case at 0.1 and 0.38 m/s with the settings
+# (v100_SUFFIX, v380_SUFFIX), one batch
+two_speeds() {
+  local b=$1 suffix=$2
+  shift 2
+  batch "$b" "$(variant "v100_$suffix" "$cases/hsva/cone_v100.toml" "$@" $hsnap)" \
+    "$(variant "v380_$suffix" "$cases/hsva/cone_v380.toml" "$@" $hsnap)"
+}
 # both_cones NAME SUFFIX key=value ...: both Bohai cones with the settings, one batch
 both_cones() {
   local b=$1 suffix=$2
@@ -124,14 +132,12 @@ packing)
   ;;
 strength)
   for s in 0.25e6 1.0e6; do
-    batch "sigma_$s" "$(variant "v380_sigma$s" "$hsva" "bond.sigma_b_max=$s" $hsnap)" \
-      "$(variant "v100_sigma$s" "$cases/hsva/cone_v100.toml" "bond.sigma_b_max=$s" $hsnap)"
+    two_speeds "sigma_$s" "sigma$s" "bond.sigma_b_max=$s"
   done
   ;;
 breaktest)
   batch elastic "$(variant v380_elastic "$hsva" 'bond.failure_force="elastic"' $hsnap)"
-  batch absolute "$(variant v380_absolute "$hsva" 'bond.normal_stress="absolute"' $hsnap)" \
-    "$(variant v100_absolute "$cases/hsva/cone_v100.toml" 'bond.normal_stress="absolute"' $hsnap)"
+  two_speeds absolute absolute 'bond.normal_stress="absolute"'
   ;;
 bohai)
   batch bohai "$(variant upward "$cases/bohai/upward.toml")" "$(variant downward "$cases/bohai/downward.toml")"
@@ -159,13 +165,10 @@ hexcal_bohai)
   both_cones hexcal_bohai hexcal 'plate.packing="hex"' bond.sigma_b_max=0.3775e6 run.snapshot_interval=5.0
   ;;
 boundary)
-  batch boundary "$(variant v100_back "$cases/hsva/cone_v100.toml" 'plate.fixed_edges=["x-"]' $hsnap)" \
-    "$(variant v380_back "$hsva" 'plate.fixed_edges=["x-"]' $hsnap)"
+  two_speeds boundary back 'plate.fixed_edges=["x-"]'
   ;;
 layers2)
-  two=(ice.diameter=0.016 plate.layers=2 ice.kn=1.3e7 $hsnap)
-  batch layers2 "$(variant v100_layers2 "$cases/hsva/cone_v100.toml" "${two[@]}")" \
-    "$(variant v380_layers2 "$hsva" "${two[@]}")"
+  two_speeds layers2 layers2 ice.diameter=0.016 plate.layers=2 ice.kn=1.3e7
   ;;
 widthlow)
   batch widthlow "$(variant v100_w4.2 "$cases/hsva/cone_v100.toml" plate.width=4.2 \
