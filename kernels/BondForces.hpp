@@ -5,6 +5,8 @@
 #include "State.hpp"
 #include "models/ParallelBond.hpp"
 
+#include <type_traits>
+
 namespace icedem {
 
 /// \brief Reads the two operands of the bond between i and j in canonical (lower id first) order.
@@ -37,6 +39,57 @@ KOKKOS_INLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
   return -1;
 }
 
+/// \brief One bond slot's part of the bond kernel: evaluates the bond in slot s of particle i's
+/// row if this row is the one that evaluates it. Returns false at the row's first empty slot.
+struct BondSlotKernel {
+  ParticleState ps;
+  BondState bs;
+  BondLaw law;
+  double dt;
+
+  KOKKOS_INLINE_FUNCTION bool operator()(int i, int s) const {
+    const int j = bs.partner(i, s);
+    if (j < 0)
+      return false;
+    const bool ghost = j >= ps.nOwned, iIsA = ps.id(i) < ps.id(j);
+    if (!iIsA && !ghost)
+      return true; // j's own evaluation writes this row
+    if (!bs.intact(i, s))
+      return true;
+    const int m = ghost ? -1 : mirrorSlot(bs, j, i);
+    const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
+    BondIncrement old;
+    old.shear = load3(bs.shear, i, s);
+    old.bending = load3(bs.bending, i, s);
+    old.twist = bs.twist(i, s);
+    const BondForce r = evaluateBond(law, pair, bs.restLength(i, s), old, dt);
+    if (r.broken) {
+      bs.intact(i, s) = 0;
+      if (m >= 0)
+        bs.intact(j, m) = 0;
+      return true;
+    }
+    store3(bs.shear, i, s, r.state.shear);
+    store3(bs.bending, i, s, r.state.bending);
+    bs.twist(i, s) = r.state.twist;
+    if (iIsA) {
+      store3(bs.force, i, s, r.forceOnA);
+      store3(bs.torque, i, s, r.torqueOnA);
+    } else { // a ghost of lower id
+      store3(bs.force, i, s, -r.forceOnA);
+      store3(bs.torque, i, s, r.torqueOnB);
+    }
+    if (m >= 0) {
+      store3(bs.shear, j, m, r.state.shear);
+      store3(bs.bending, j, m, r.state.bending);
+      bs.twist(j, m) = r.state.twist;
+      store3(bs.force, j, m, -r.forceOnA);
+      store3(bs.torque, j, m, r.torqueOnB);
+    }
+    return true;
+  }
+};
+
 /// \brief Evaluates every intact bond once, from its lower-id particle (kernel "icedem::bonds"):
 /// its new incremental state and its break decision go into both rows, and the force and torque
 /// on each of the two particles into that particle's slot (`bs.force`, `bs.torque`), so that each
@@ -44,54 +97,33 @@ KOKKOS_INLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
 /// particle is the exact negation). A bond to a ghost (another rank's particle, which has no row
 /// here) is evaluated from this rank's side, whichever id is lower, as that rank does from its
 /// own. The rows' forces are summed per particle by gatherBondForces.
+///
+/// Each bond is written by exactly one slot, and no slot reads what another writes (the operands
+/// are particle fields, the state is the bond's own), so the slots are independent and the
+/// result does not depend on how they are spread over threads. Where the rows are LayoutLeft
+/// (a GPU) a work item is one slot, the items of one slot index running over consecutive
+/// particles: a sheet of 1e4 particles gives six times the threads that one item per particle
+/// would. Elsewhere (CPUs) an item is a particle and walks its row.
 inline void computeBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law, double dt) {
-  const int cap = bs.capacity;
-  Kokkos::parallel_for(
-      "icedem::bonds", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
-        if (ps.flags(i) == kFrozen) // a finished batch case: its bonds stay as they ended
-          return;
-        const int idI = ps.id(i);
-        for (int s = 0; s < cap; ++s) {
-          const int j = bs.partner(i, s);
-          if (j < 0)
-            break;
-          const bool ghost = j >= ps.nOwned, iIsA = idI < ps.id(j);
-          if (!iIsA && !ghost)
-            continue; // j's own evaluation writes this row
-          if (!bs.intact(i, s))
-            continue;
-          const int m = ghost ? -1 : mirrorSlot(bs, j, i);
-          const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
-          BondIncrement old;
-          old.shear = load3(bs.shear, i, s);
-          old.bending = load3(bs.bending, i, s);
-          old.twist = bs.twist(i, s);
-          const BondForce r = evaluateBond(law, pair, bs.restLength(i, s), old, dt);
-          if (r.broken) {
-            bs.intact(i, s) = 0;
-            if (m >= 0)
-              bs.intact(j, m) = 0;
-            continue;
+  const int cap = bs.capacity, n = ps.nOwned;
+  const BondSlotKernel slot{ps, bs, law, dt};
+  if constexpr (std::is_same_v<typename decltype(bs.partner)::array_layout, Kokkos::LayoutLeft>) {
+    Kokkos::parallel_for(
+        "icedem::bonds", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long long>>(0, (long long)n * cap),
+        KOKKOS_LAMBDA(const long long k) {
+          const int i = int(k % n), s = int(k / n);
+          if (slot.ps.flags(i) != kFrozen) // a finished batch case: its bonds stay as they ended
+            slot(i, s);
+        });
+  } else {
+    Kokkos::parallel_for(
+        "icedem::bonds", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+          if (slot.ps.flags(i) == kFrozen)
+            return;
+          for (int s = 0; s < cap && slot(i, s); ++s) {
           }
-          store3(bs.shear, i, s, r.state.shear);
-          store3(bs.bending, i, s, r.state.bending);
-          bs.twist(i, s) = r.state.twist;
-          if (iIsA) {
-            store3(bs.force, i, s, r.forceOnA);
-            store3(bs.torque, i, s, r.torqueOnA);
-          } else { // a ghost of lower id
-            store3(bs.force, i, s, -r.forceOnA);
-            store3(bs.torque, i, s, r.torqueOnB);
-          }
-          if (m >= 0) {
-            store3(bs.shear, j, m, r.state.shear);
-            store3(bs.bending, j, m, r.state.bending);
-            bs.twist(j, m) = r.state.twist;
-            store3(bs.force, j, m, -r.forceOnA);
-            store3(bs.torque, j, m, r.torqueOnB);
-          }
-        }
-      });
+        });
+  }
 }
 
 /// \brief The force and torque of particle i's intact bonds, summed over its slots in slot order
