@@ -5,8 +5,6 @@
 #include "State.hpp"
 #include "models/ParallelBond.hpp"
 
-#include <type_traits>
-
 namespace icedem {
 
 /// \brief Reads the two operands of the bond between i and j in canonical (lower id first) order.
@@ -100,14 +98,16 @@ struct BondSlotKernel {
 ///
 /// Each bond is written by exactly one slot, and no slot reads what another writes (the operands
 /// are particle fields, the state is the bond's own), so the slots are independent and the
-/// result does not depend on how they are spread over threads. Where the rows are LayoutLeft
-/// (a GPU) a work item is one slot, the items of one slot index running over consecutive
-/// particles: a sheet of 1e4 particles gives six times the threads that one item per particle
-/// would. Elsewhere (CPUs) an item is a particle and walks its row.
-inline void computeBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law, double dt) {
+/// result does not depend on how they are spread over threads. `items` picks the spread:
+/// KernelItems::Slot makes every bond slot a work item (the items of one slot index run over
+/// consecutive particles, which is contiguous in a LayoutLeft row: a sheet of 1e4 particles gives
+/// a GPU six times the threads), KernelItems::Particle makes an item of each particle, which walks
+/// its row (the CPUs' choice: a particle's operands are read once).
+inline void computeBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law, double dt,
+                              KernelItems items) {
   const int cap = bs.capacity, n = ps.nOwned;
   const BondSlotKernel slot{ps, bs, law, dt};
-  if constexpr (std::is_same_v<typename decltype(bs.partner)::array_layout, Kokkos::LayoutLeft>) {
+  if (items == KernelItems::Slot) {
     Kokkos::parallel_for(
         "icedem::bonds", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long long>>(0, (long long)n * cap),
         KOKKOS_LAMBDA(const long long k) {

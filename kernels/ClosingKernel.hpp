@@ -108,8 +108,8 @@ template <class Law> struct ClosingKernel {
         }
         // Operand a is the particle, b the wall (infinite mass, no spin).
         const Vec3 vRel = s.motion.velocity[k] - (v + cross(w, c.lever * c.normal));
-        const ContactForce cf = evaluateContact<Law>(s.wallLaw, r, 0.0, ps.mass(i), c.normal,
-                                                c.overlap, vRel, load3(cs.wallHistory, i, k), s.dt, c.lever, 0.0);
+        const ContactForce cf = evaluateContact<Law>(s.wallLaw, r, 0.0, ps.mass(i), c.normal, c.overlap, vRel,
+                                                     load3(cs.wallHistory, i, k), s.dt, c.lever, 0.0);
         store3(cs.wallHistory, i, k, cf.history);
         fw += cf.forceOnA;
         tw += cf.torqueOnA;
@@ -151,7 +151,7 @@ template <class Law> struct ClosingKernel {
 /// the next drift will give (bitsDouble turns them back).
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                      const ClosingSettings &settings, long long *packed) {
+               const ClosingSettings &settings, long long *packed) {
   ClosingKernel<Law> k{(unsigned)(3 * settings.nWalls + 1), ps, cs, walls, settings};
   Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
 }

@@ -80,7 +80,7 @@ inline Diagnostics computeDiagnostics(const ParticleState &ps, int idBegin = 0, 
 /// \brief Elastic energy of intact bonds and touching contacts (each pair counted once).
 template <class Law>
 double computePotentialEnergy(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
-                                     const BondLaw &bondLaw, const ContactLaw &contactLaw) {
+                              const BondLaw &bondLaw, const ContactLaw &contactLaw) {
   double e = 0.0;
   const int bcap = bs.capacity, ccap = cs.capacity;
   Kokkos::parallel_reduce(

@@ -1,6 +1,8 @@
 #pragma once
 /// \brief Execution/memory space aliases and a small 3-vector for device code.
 #include <Kokkos_Core.hpp>
+
+#include <type_traits>
 #include <math.h>
 #include <cstdint>
 
@@ -9,6 +11,24 @@ namespace icedem {
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+
+/// \brief How the bond and contact kernels spread their work over threads. Every choice gives the
+/// same result bit for bit (each sum keeps its order); only the speed differs.
+enum class KernelItems {
+  Auto,     ///< the engine's choice by backend and size (kernelItemsFor); never passed to a kernel
+  Particle, ///< one item per particle, which walks its bond and contact rows
+  Slot,     ///< one item per bond slot; a particle's contacts over a vector of lanes
+};
+
+/// \brief Below this many owned particles a GPU (LayoutLeft rows) takes KernelItems::Slot: small
+/// sheets give one item per particle too few threads to fill the card.
+constexpr long long kSlotItemsBelow = 1LL << 62;
+
+/// \brief The items of KernelItems::Auto for n owned particles on this backend.
+inline KernelItems kernelItemsFor(long long n) {
+  constexpr bool gpuRows = std::is_same_v<Kokkos::View<int **, MemSpace>::array_layout, Kokkos::LayoutLeft>;
+  return gpuRows && n < kSlotItemsBelow ? KernelItems::Slot : KernelItems::Particle;
+}
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;

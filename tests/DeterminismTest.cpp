@@ -18,12 +18,13 @@ using namespace icedem;
 
 namespace {
 
-Simulation defaultCase(int sortInterval) {
+Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto) {
   const CaseConfig c = loadCase(test::sourceDir() + "/cases/plate_impact.toml",
                                 {"plate.length=0.5", "plate.width=0.5", "sphere.0.position=[0.25, 0.25, 0.075]"});
   const Scene s = buildScene(c);
   SimParams p = buildParams(c, s);
   p.sortInterval = sortInterval;
+  p.kernelItems = items;
   return Simulation(p, s);
 }
 
@@ -63,6 +64,24 @@ TEST(Determinism, ResortingChangesNothing) {
   // The striker has hit the plate by then: the comparison covers contact physics too.
   const Vec3 strikerV = hs.v.back();
   EXPECT_GT(strikerV.z, -6.0 + 0.01);
+}
+
+// The bond and contact kernels spread over particles or over slots (the GPUs' small-sheet
+// choice, with a particle's contacts over a vector of lanes) evaluate the same sums in the same
+// order: the impact, which breaks bonds and makes new contacts, ends bit for bit the same.
+TEST(Determinism, KernelItemsChangeNothing) {
+  Simulation byParticle = defaultCase(20, KernelItems::Particle), bySlot = defaultCase(20, KernelItems::Slot);
+  const long long bondsBefore = byParticle.intactBonds();
+  byParticle.advance(3000);
+  bySlot.advance(3000);
+  const HostParticles hp = byParticle.hostParticles(), hs = bySlot.hostParticles();
+  EXPECT_TRUE(bitEqual(hp.x, hs.x));
+  EXPECT_TRUE(bitEqual(hp.v, hs.v));
+  EXPECT_TRUE(bitEqual(hp.w, hs.w));
+  EXPECT_TRUE(bitEqual(hp.intactBonds, hs.intactBonds));
+  // The comparison covers broken bonds and the striker's contacts.
+  EXPECT_LT(byParticle.intactBonds(), bondsBefore);
+  EXPECT_GT(hp.v.back().z, -6.0 + 0.01);
 }
 
 TEST(Determinism, ThreadCountChangesNothing) {

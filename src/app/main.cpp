@@ -47,6 +47,11 @@ int main(int argc, char **argv) {
   benchCmd->add_option("--batch", bench.batch, "sheets side by side in one engine")->capture_default_str();
   benchCmd->add_option("--threads", bench.threads, "host threads (OpenMP backend)");
   benchCmd->add_option("-o,--output", bench.outDir, "folder of bench.csv (rows are appended)")->capture_default_str();
+  benchCmd
+      ->add_option("--items", bench.items,
+                   "work items of the bond and contact kernels: auto, particle or slot (results identical)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "particle", "slot"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

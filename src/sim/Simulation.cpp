@@ -219,10 +219,12 @@ void Simulation::rebuildContacts(bool sort) {
 
 void Simulation::computeForces(double atTime, bool kick) {
   const double dt = params_.dt;
-  timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt); });
+  const KernelItems items =
+      params_.kernelItems == KernelItems::Auto ? kernelItemsFor(particles_.nOwned) : params_.kernelItems;
+  timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
   timers_.time("icedem::contacts", [&] {
     withContactLaw(params_.contactModel, [&](auto law) {
-      computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt);
+      computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt, items);
     });
   });
   for (int k = 0; k < nWalls_; ++k)
