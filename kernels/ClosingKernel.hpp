@@ -22,8 +22,8 @@
 
 namespace icedem {
 
-/// \brief Most walls of a case.
-constexpr int kMaxWalls = 8;
+/// \brief Most walls of one engine, the cases of a batch together (four jackets of four legs).
+constexpr int kMaxWalls = 16;
 /// \brief Newtons per unit of the fixed-point wall-force sums.
 constexpr double kForceQuantum = 1.0 / 16777216.0;
 

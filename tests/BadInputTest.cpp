@@ -146,6 +146,15 @@ TEST(BadInput, BatchWithAPlaneWall) {
   expectRejected(a.string() + " " + b.string(), {"floor.toml", "wall 'floor'", "batch"});
 }
 
+// One engine holds at most 16 walls (kMaxWalls): four jackets of four legs run as one batch, a
+// fifth is refused before anything runs, with the count and the remedy.
+TEST(BadInput, BatchOfMoreWallsThanTheEngineHolds) {
+  std::string five;
+  for (const char *c : {"2D_0deg", "2D_45deg", "4D_0deg", "4D_45deg", "8D_0deg"})
+    five += icedem::test::sourceDir() + "/cases/bohai/jacket4_" + c + ".toml ";
+  expectRejected(five, {"20 walls", "at most 16", "fewer cases in one batch"});
+}
+
 // Two heavily overlapping spheres fly apart far faster than run.max_speed: the run stops with
 // status 3, names the step and the cause, and keeps what it wrote (summary and loads).
 TEST(UnstableRun, StopsNamingStepAndCause) {
