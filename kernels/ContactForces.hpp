@@ -63,75 +63,15 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState
   return true;
 }
 
-/// \brief Lanes of the vector that evaluates one particle's contacts (KernelItems::Slot), and the
-/// particles of a team: 16 on a GPU (LayoutLeft rows), 1 on host threads, whose teams are threads.
-constexpr int kContactLanes = 8;
-constexpr int kContactTeam = std::is_same_v<Kokkos::View<int **, MemSpace>::array_layout, Kokkos::LayoutLeft> ? 16 : 1;
-
-/// \brief Contact forces of every owned particle (kernel "icedem::contacts"): the particle's bond
-/// rows summed in slot order, then its touching candidates in slot order, into f and t. With
-/// KernelItems::Particle an item is a particle; with KernelItems::Slot a particle's candidates are
-/// evaluated kContactLanes at a time by the lanes of a vector, each lane leaving its force in the
-/// team's scratch, and the first lane adds them in slot order: the same sums in the same order,
-/// so the same bits.
+/// \brief Contact forces of every owned particle (kernel "icedem::contacts"), one item per
+/// particle: its bond rows summed in slot order, then its touching candidates in slot order, into
+/// f and t. (Spreading a particle's candidates over a vector of 8 lanes, their forces added in
+/// slot order by the first lane, gives the same bits but ran slower on an H200 at every size from
+/// 1e4 to 4e6 particles: 1.6x at 1e4, 5.4x at 4e6.)
 template <class Law>
 void computeContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
-                          const ContactLaw &law, double dt, KernelItems items) {
+                          const ContactLaw &law, double dt) {
   const int cap = cs.capacity, n = ps.nOwned;
-  if (items == KernelItems::Slot) {
-    using Team = Kokkos::TeamPolicy<ExecSpace>;
-    using Scratch = Kokkos::View<double *, ExecSpace::scratch_memory_space, Kokkos::MemoryUnmanaged>;
-    constexpr int kEntry = 7; // force, torque, touching
-    const int entries = kContactTeam * kContactLanes * kEntry;
-    const Team policy = Team((n + kContactTeam - 1) / kContactTeam, kContactTeam, kContactLanes)
-                            .set_scratch_size(0, Kokkos::PerTeam(Scratch::shmem_size(entries)));
-    Kokkos::parallel_for(
-        "icedem::contacts", policy, KOKKOS_LAMBDA(const Team::member_type &m) {
-          const Scratch scratch(m.team_scratch(0), entries);
-          const int i = m.league_rank() * kContactTeam + m.team_rank();
-          if (i >= n)
-            return;
-          double *const mine = &scratch(m.team_rank() * kContactLanes * kEntry);
-          if (ps.flags(i) == kFrozen) { // a finished batch case: no forces
-            Kokkos::single(Kokkos::PerThread(m), [&] {
-              store3(ps.f, i, Vec3{});
-              store3(ps.t, i, Vec3{});
-            });
-            return;
-          }
-          Vec3 fb, tb, f, t;
-          gatherBondForces(bs, i, fb, tb);
-          const int count = cs.count(i) < cap ? cs.count(i) : cap;
-          for (int base = 0; base < count; base += kContactLanes) {
-            Kokkos::parallel_for(Kokkos::ThreadVectorRange(m, kContactLanes), [&](const int lane) {
-              double *const e = mine + lane * kEntry;
-              Vec3 fc, tc;
-              const bool on = base + lane < count && slotContact<Law>(ps, bs, cs, law, dt, i, base + lane, fc, tc);
-              e[0] = fc.x;
-              e[1] = fc.y;
-              e[2] = fc.z;
-              e[3] = tc.x;
-              e[4] = tc.y;
-              e[5] = tc.z;
-              e[6] = on ? 1.0 : 0.0;
-            });
-            Kokkos::single(Kokkos::PerThread(m), [&] {
-              for (int lane = 0; lane < kContactLanes && base + lane < count; ++lane) {
-                const double *const e = mine + lane * kEntry;
-                if (e[6] != 0.0) {
-                  f += Vec3{e[0], e[1], e[2]};
-                  t += Vec3{e[3], e[4], e[5]};
-                }
-              }
-            });
-          }
-          Kokkos::single(Kokkos::PerThread(m), [&] {
-            store3(ps.f, i, fb + f);
-            store3(ps.t, i, tb + t);
-          });
-        });
-    return;
-  }
   Kokkos::parallel_for(
       "icedem::contacts", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
         Vec3 fb, tb, f, t;

@@ -12,19 +12,22 @@ using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
-/// \brief How the bond and contact kernels spread their work over threads. Every choice gives the
-/// same result bit for bit (each sum keeps its order); only the speed differs.
+/// \brief How the bond kernel spreads its work over threads. Either choice gives the same result
+/// bit for bit (each bond is evaluated by one item, whose writes no other item reads); only the
+/// speed differs.
 enum class KernelItems {
   Auto,     ///< the engine's choice by backend and size (kernelItemsFor); never passed to a kernel
-  Particle, ///< one item per particle, which walks its bond and contact rows
-  Slot,     ///< one item per bond slot; a particle's contacts over a vector of lanes
+  Particle, ///< one item per particle, which walks its bond row
+  Slot,     ///< one item per bond slot
 };
 
-/// \brief Below this many owned particles a GPU (LayoutLeft rows) takes KernelItems::Slot: small
-/// sheets give one item per particle too few threads to fill the card.
-constexpr long long kSlotItemsBelow = 1LL << 62;
+/// \brief Below this many owned particles a GPU (LayoutLeft rows) takes KernelItems::Slot. On an
+/// H200 the bond kernel took 9.7 us instead of 21.9 us at 1e4 particles with slot items, the
+/// same at 1e5, and 1.26x and 1.31x as long at 1e6 and 4e6, where each slot reads its
+/// particle's operands again from memory.
+constexpr long long kSlotItemsBelow = 200000;
 
-/// \brief The items of KernelItems::Auto for n owned particles on this backend.
+/// \brief The bond kernel's items under KernelItems::Auto for n owned particles on this backend.
 inline KernelItems kernelItemsFor(long long n) {
   constexpr bool gpuRows = std::is_same_v<Kokkos::View<int **, MemSpace>::array_layout, Kokkos::LayoutLeft>;
   return gpuRows && n < kSlotItemsBelow ? KernelItems::Slot : KernelItems::Particle;

@@ -51,4 +51,8 @@ if(ICEDEM_PYTHON3)
            COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tools/fuzz.py 300 --seed 11 --jobs 1
                    --icedem $<TARGET_FILE:icedem>)
   set_tests_properties(Fuzz.ThreeHundredInputsEndCleanly PROPERTIES TIMEOUT 900)
+  # tools/shielding.py on a synthetic jacket whose windowed factors are exact by construction.
+  add_test(NAME Shielding.WindowedFactorsOfASyntheticJacket
+           COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/shielding_test.py ${PROJECT_SOURCE_DIR}/tools)
+  set_tests_properties(Shielding.WindowedFactorsOfASyntheticJacket PROPERTIES TIMEOUT 120)
 endif()

@@ -66,9 +66,9 @@ TEST(Determinism, ResortingChangesNothing) {
   EXPECT_GT(strikerV.z, -6.0 + 0.01);
 }
 
-// The bond and contact kernels spread over particles or over slots (the GPUs' small-sheet
-// choice, with a particle's contacts over a vector of lanes) evaluate the same sums in the same
-// order: the impact, which breaks bonds and makes new contacts, ends bit for bit the same.
+// The bond kernel spread over particles or over bond slots (the GPUs' small-sheet choice)
+// evaluates every bond once with the same arithmetic: the impact, which breaks bonds and makes
+// new contacts, ends bit for bit the same.
 TEST(Determinism, KernelItemsChangeNothing) {
   Simulation byParticle = defaultCase(20, KernelItems::Particle), bySlot = defaultCase(20, KernelItems::Slot);
   const long long bondsBefore = byParticle.intactBonds();

@@ -48,8 +48,7 @@ int main(int argc, char **argv) {
   benchCmd->add_option("--threads", bench.threads, "host threads (OpenMP backend)");
   benchCmd->add_option("-o,--output", bench.outDir, "folder of bench.csv (rows are appended)")->capture_default_str();
   benchCmd
-      ->add_option("--items", bench.items,
-                   "work items of the bond and contact kernels: auto, particle or slot (results identical)")
+      ->add_option("--items", bench.items, "work items of the bond kernel: auto, particle or slot (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "particle", "slot"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");

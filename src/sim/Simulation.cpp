@@ -224,7 +224,7 @@ void Simulation::computeForces(double atTime, bool kick) {
   timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
   timers_.time("icedem::contacts", [&] {
     withContactLaw(params_.contactModel, [&](auto law) {
-      computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt, items);
+      computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt);
     });
   });
   for (int k = 0; k < nWalls_; ++k)
