@@ -1,26 +1,69 @@
 #!/usr/bin/env python3
-"""Shielding of a jacket's legs: each leg's load statistics against those of a single leg in the
-same ice (the same ice, cone, pile and drift: cases/bohai/upward.toml for the jacket4 cases).
+"""Shielding of a jacket's legs: each leg's load against that of a single leg in the same ice
+(the same ice, cone, pile and drift: cases/bohai/upward.toml for the jacket4 cases), and against
+the jacket's own front legs.
 
-    tools/shielding.py JACKET_RUN SINGLE_RUN [--csv OUT.csv]
+    tools/shielding.py JACKET_RUN SINGLE_RUN [--window W] [--csv OUT.csv]
 
-JACKET_RUN and SINGLE_RUN are run folders (or their summary.json). The shielding factor of a leg
-is its statistic over the single leg's: F0 (largest 1 ms load), mean and Fb, along x (the drift)
-and z. The jacket's row is its whole load against four single legs.
+JACKET_RUN and SINGLE_RUN are run folders (or their summary.json). The ice meets the legs at
+different times, so each leg is measured over its own window: from its first ice (the first 1 ms
+load along x above 1% of the run's largest) for W seconds (default 25, the span every jacket4 case
+gives its last leg). Over that window, from loads.h5: F0 (the largest 1 ms load along x) and the
+mean along x and z. Each is divided by
+
+  - the single leg's over its own first W seconds of ice, when its loads.h5 is there; otherwise by
+    the single leg's whole-run statistic from its summary.json (marked "whole run": a mean over a
+    run that outlasts the ice is lower than over the window);
+  - the mean over the front legs (those that meet the ice within 1 s of the first): the
+    shielding inside the jacket, in the same ice and the same run.
+
+The jacket's row is its summed load over the whole run against as many single legs. Without the
+jacket's loads.h5 the legs' whole-run statistics from its summary.json are used.
 """
 import csv
 import json
 import os
 import sys
 
-STATS = ["F0_N", "mean_N", "Fb_N", "F0_N_z", "mean_N_z"]
+import numpy as np
+
+FRONT_WITHIN_S = 1.0  # legs that meet the ice this soon after the first are the front legs
+ICE_FRACTION = 0.01  # a leg has ice once its 1 ms load passes this fraction of the run's largest
 
 
-def load(path):
-    if os.path.isdir(path):
-        path = os.path.join(path, "summary.json")
-    with open(path) as f:
-        return json.load(f)
+def run_files(path):
+    """summary.json and loads.h5 (or None) of a run folder or of a summary's folder."""
+    folder = path if os.path.isdir(path) else os.path.dirname(path) or "."
+    summary = os.path.join(folder, "summary.json") if os.path.isdir(path) else path
+    with open(summary) as f:
+        data = json.load(f)
+    loads = os.path.join(folder, "loads.h5")
+    return data, (loads if os.path.exists(loads) else None)
+
+
+def read_records(path, names):
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        g = f["loads"]
+        t = g["time_s"][()]
+        return t, {n: g[n][()] for n in names if n in g}
+
+
+def windowed(t, fx, fz, window, threshold):
+    """First ice, F0 and means over [first ice, first ice + window) of one leg's 1 ms loads."""
+    hot = np.nonzero(np.abs(fx) > threshold)[0]
+    if len(hot) == 0:
+        return None
+    t0 = t[hot[0]]
+    w = (t >= t0) & (t < t0 + window)
+    return {
+        "first_ice_s": float(t0),
+        "window_s": float(t[w][-1] - t0 + (t[1] - t[0] if len(t) > 1 else 0.0)),
+        "F0_N": float(fx[w].max()),
+        "mean_N": float(fx[w].mean()),
+        "mean_N_z": float(fz[w].mean()) if fz is not None else float("nan"),
+    }
 
 
 def ratio(a, b):
@@ -28,38 +71,80 @@ def ratio(a, b):
 
 
 def main(argv):
-    if len(argv) < 3:
+    args = list(argv[1:])
+    window, out = 25.0, None
+    if "--window" in args:
+        k = args.index("--window")
+        window = float(args[k + 1])
+        del args[k : k + 2]
+    if "--csv" in args:
+        k = args.index("--csv")
+        out = args[k + 1]
+        del args[k : k + 2]
+    if len(args) != 2 or window <= 0:
         print(__doc__.strip(), file=sys.stderr)
         return 2
-    jacket, single = load(argv[1]), load(argv[2])
+    (jacket, jacket_loads), (single, single_loads) = run_files(args[0]), run_files(args[1])
     if "legs" not in jacket:
-        print(f"shielding.py: {argv[1]} is not a jacket's run (no 'legs' in its summary)", file=sys.stderr)
+        print(f"shielding.py: {args[0]} is not a jacket's run (no 'legs' in its summary)", file=sys.stderr)
         return 2
     if "legs" in single:
-        print(f"shielding.py: {argv[2]} is a jacket's run; give a single leg's", file=sys.stderr)
+        print(f"shielding.py: {args[1]} is a jacket's run; give a single leg's", file=sys.stderr)
         return 2
+    names = list(jacket["legs"].keys())
+
+    # The single leg's reference: over its own window when its records are there.
+    ref, ref_kind = None, "whole run"
+    if single_loads:
+        t, r = read_records(single_loads, ["structure_Fx_N", "structure_Fz_N"])
+        if "structure_Fx_N" in r:
+            fx = r["structure_Fx_N"]
+            ref = windowed(t, fx, r.get("structure_Fz_N"), window, ICE_FRACTION * np.abs(fx).max())
+            ref_kind = f"first {window:g} s of ice"
+    if ref is None:
+        ref = {s: single.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}
+
     rows = []
-    for name, leg in jacket["legs"].items():
-        row = {"leg": name, "offset_m": " ".join(str(v) for v in leg.get("offset_m", []))}
-        for s in STATS:
-            row[s] = leg.get(s, float("nan"))
-            row[s + "_factor"] = ratio(row[s], single.get(s, 0.0))
-        rows.append(row)
-    n = len(rows)
-    total = {"leg": "jacket", "offset_m": ""}
-    for s in STATS:
-        total[s] = jacket.get(s, float("nan"))
-        total[s + "_factor"] = ratio(total[s], n * single.get(s, 0.0))  # against n single legs
-    rows.append(total)
-    print(f"jacket: {jacket.get('case')} ({jacket.get('simulated_time_s', 0):.1f} s); "
-          f"single leg: {single.get('case')} ({single.get('simulated_time_s', 0):.1f} s)")
-    print(f"{'leg':8s} {'F0 [N]':>10s} {'factor':>7s} {'mean [N]':>10s} {'factor':>7s} {'Fb [N]':>10s} {'factor':>7s}")
+    if jacket_loads:
+        cols = [f"{n}_F{c}_N" for n in names for c in "xz"]
+        t, r = read_records(jacket_loads, cols)
+        top = max(np.abs(r[f"{n}_Fx_N"]).max() for n in names)
+        for n in names:
+            w = windowed(t, r[f"{n}_Fx_N"], r.get(f"{n}_Fz_N"), window, ICE_FRACTION * top)
+            rows.append({"leg": n, **(w or {"first_ice_s": float("nan"), "window_s": 0.0, "F0_N": 0.0,
+                                             "mean_N": 0.0, "mean_N_z": 0.0})})
+        leg_kind = f"each leg's first {window:g} s of ice"
+    else:
+        for n in names:
+            leg = jacket["legs"][n]
+            rows.append({"leg": n, "first_ice_s": float("nan"), "window_s": float("nan"),
+                         **{s: leg.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}})
+        leg_kind = "whole run"
+    t_first = min((r["first_ice_s"] for r in rows if np.isfinite(r["first_ice_s"])), default=float("nan"))
+    front = [r for r in rows if np.isfinite(r["first_ice_s"]) and r["first_ice_s"] <= t_first + FRONT_WITHIN_S]
     for r in rows:
-        print(f"{r['leg']:8s} {r['F0_N']:10.4g} {r['F0_N_factor']:7.3f} {r['mean_N']:10.4g} "
-              f"{r['mean_N_factor']:7.3f} {r['Fb_N']:10.4g} {r['Fb_N_factor']:7.3f}")
-    print("(the jacket's factors are against", n, "single legs)")
-    if "--csv" in argv:
-        out = argv[argv.index("--csv") + 1]
+        r["offset_m"] = " ".join(str(v) for v in jacket["legs"][r["leg"]].get("offset_m", []))
+        for s in ("F0_N", "mean_N", "mean_N_z"):
+            r[s + "_single"] = ratio(r[s], ref.get(s, float("nan")))
+            r[s + "_front"] = ratio(r[s], np.mean([f[s] for f in front])) if front else float("nan")
+    n = len(rows)
+    total = {"leg": "jacket", "offset_m": "", "first_ice_s": t_first, "window_s": jacket.get("simulated_time_s", 0.0)}
+    for s in ("F0_N", "mean_N", "mean_N_z"):
+        total[s] = jacket.get(s, float("nan"))
+        total[s + "_single"] = ratio(total[s], n * ref.get(s, float("nan")))  # against n single legs
+        total[s + "_front"] = float("nan")
+    rows.append(total)
+
+    print(f"jacket: {jacket.get('case')} ({jacket.get('simulated_time_s', 0):.1f} s, legs over {leg_kind}); "
+          f"single leg: {single.get('case')} ({ref_kind})")
+    print(f"{'leg':8s} {'ice at':>7s} {'F0 [N]':>10s} {'/single':>8s} {'/front':>7s} "
+          f"{'mean [N]':>10s} {'/single':>8s} {'/front':>7s}")
+    for r in rows:
+        print(f"{r['leg']:8s} {r['first_ice_s']:7.2f} {r['F0_N']:10.4g} {r['F0_N_single']:8.3f} {r['F0_N_front']:7.3f} "
+              f"{r['mean_N']:10.4g} {r['mean_N_single']:8.3f} {r['mean_N_front']:7.3f}")
+    print(f"(front legs: {', '.join(f['leg'] for f in front) or 'none'}; "
+          f"the jacket's row: its summed load over the whole run against {n} single legs)")
+    if out:
         with open(out, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
             w.writeheader()
