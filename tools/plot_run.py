@@ -24,11 +24,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 
+def has_loads(run):
+    return any((run / n).exists() for n in ("loads.csv", "loads.csv.gz", "loads.h5"))
+
+
 def read_loads(run):
-    """The columns of run/loads.csv (or loads.csv.gz, as a run packed off a GPU node has it)."""
+    """The columns of run/loads.csv (or loads.csv.gz, as a run packed off a GPU node has it, or
+    loads.h5, the same columns as datasets of its group 'loads')."""
     path, opener = run / "loads.csv", open
     if not path.exists() and (run / "loads.csv.gz").exists():
         path, opener = run / "loads.csv.gz", gzip.open
+    if not path.exists() and (run / "loads.h5").exists():
+        import h5py
+
+        with h5py.File(run / "loads.h5", "r") as f:
+            return {k: f["loads"][k][()] for k in f["loads"]}
     with opener(path, "rt") as f:
         rows = list(csv.DictReader(f))
     if not rows:
@@ -272,14 +282,14 @@ def main():
     if len(sys.argv) != 2:
         sys.exit(__doc__)
     root = pathlib.Path(sys.argv[1])
-    if (root / "loads.csv").exists():
+    if has_loads(root):
         plot_history(root)
         plot_snapshots(root)
         plot_breaking_lengths(root)
         plot_broken_pieces(root)
         plot_fragments(root)
     else:
-        for run in sorted(p.parent for p in root.glob("*/loads.csv")):
+        for run in sorted(p for p in root.glob("*") if p.is_dir() and has_loads(p)):
             plot_history(run)
             plot_snapshots(run)
             plot_breaking_lengths(run)
