@@ -13,7 +13,7 @@ cp "$repo/build-cuda/icedem" "$repo/build-cuda/tests/icedem_tests" "$dest/"
 cp -r "$repo/cases" "$dest/cases"
 cp "$repo/tools/hsva_sweep.sh" "$repo/tools/ensemble.sh" "$repo/tools/segments.sh" "$repo/tools/segments_watch.sh" \
   "$repo/tools/experiments.sh" "$repo/tools/case_variant.py" "$repo/tools/experiments_table.py" \
-  "$repo/tools/device_experiments.sh" "$repo/tools/device_final.sh" "$repo/tools/plot_sweep.py" "$dest/"
+  "$repo/tools/device_experiments.sh" "$repo/tools/device_final.sh" "$repo/tools/device_batch.sh" "$repo/tools/plot_sweep.py" "$dest/"
 # Every shared library the binaries need beyond the C/C++ runtime (the CUDA runtime, HDF5's
 # compression and transfer libraries), so the node needs nothing but its GPU driver.
 for lib in $(ldd "$repo/build-cuda/icedem" "$repo/build-cuda/tests/icedem_tests" | awk '/=> \// {print $3}' | sort -u); do
