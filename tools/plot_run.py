@@ -70,7 +70,10 @@ def plot_history(run):
                 value = summary.get(f"iso_{method}_{comp}_N")
                 if value is not None:
                     sign = -1.0 if summary.get("load_sign" + ("" if comp == "FH" else "_z"), 1) < 0 else 1.0
-                    ax.axhline(sign * value, color="k", ls=style, lw=0.9, label=f"ISO 19906 {method.capitalize()}")
+                    # A jacket's summary holds one leg's actions (each leg is the structure's shape).
+                    per = ", one leg" if "legs" in summary else ""
+                    ax.axhline(sign * value, color="k", ls=style, lw=0.9,
+                               label=f"ISO 19906 {method.capitalize()}{per}")
             ax.legend(loc="upper right", fontsize=8)
             ax.set_ylabel(label)
             ax.grid(alpha=0.3)
