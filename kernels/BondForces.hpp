@@ -8,7 +8,7 @@
 namespace icedem {
 
 /// \brief Reads the two operands of the bond between i and j in canonical (lower id first) order.
-KOKKOS_INLINE_FUNCTION BondPair canonicalPair(const ParticleState &ps, int a, int b) {
+KOKKOS_FORCEINLINE_FUNCTION BondPair canonicalPair(const ParticleState &ps, int a, int b) {
   BondPair p;
   p.xa = load3(ps.x, a);
   p.xb = load3(ps.x, b);
@@ -26,7 +26,7 @@ KOKKOS_INLINE_FUNCTION BondPair canonicalPair(const ParticleState &ps, int a, in
 }
 
 /// \brief The slot of particle j's row that holds its bond with particle i (-1: none).
-KOKKOS_INLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
+KOKKOS_FORCEINLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
   for (int s = 0; s < bs.capacity; ++s) {
     const int p = bs.partner(j, s);
     if (p < 0)

@@ -70,8 +70,8 @@ KOKKOS_INLINE_FUNCTION double fabsd(double x) { return ::fabs(x); }
 KOKKOS_INLINE_FUNCTION double norm(const Vec3 &a) { return sqrtd(dot(a, a)); }
 
 /// \brief Read/write a row of a `View<double*[3]>`-like view as a Vec3.
-template <class V> KOKKOS_INLINE_FUNCTION Vec3 load3(const V &v, int i) { return {v(i, 0), v(i, 1), v(i, 2)}; }
-template <class V> KOKKOS_INLINE_FUNCTION void store3(const V &v, int i, const Vec3 &a) {
+template <class V> KOKKOS_FORCEINLINE_FUNCTION Vec3 load3(const V &v, int i) { return {v(i, 0), v(i, 1), v(i, 2)}; }
+template <class V> KOKKOS_FORCEINLINE_FUNCTION void store3(const V &v, int i, const Vec3 &a) {
   v(i, 0) = a.x;
   v(i, 1) = a.y;
   v(i, 2) = a.z;
@@ -82,10 +82,10 @@ template <class V> KOKKOS_INLINE_FUNCTION void add3(const V &v, int i, const Vec
   v(i, 2) += a.z;
 }
 /// \brief Same for rank-3 views `(i, slot, 3)`.
-template <class V> KOKKOS_INLINE_FUNCTION Vec3 load3(const V &v, int i, int s) {
+template <class V> KOKKOS_FORCEINLINE_FUNCTION Vec3 load3(const V &v, int i, int s) {
   return {v(i, s, 0), v(i, s, 1), v(i, s, 2)};
 }
-template <class V> KOKKOS_INLINE_FUNCTION void store3(const V &v, int i, int s, const Vec3 &a) {
+template <class V> KOKKOS_FORCEINLINE_FUNCTION void store3(const V &v, int i, int s, const Vec3 &a) {
   v(i, s, 0) = a.x;
   v(i, s, 1) = a.y;
   v(i, s, 2) = a.z;
