@@ -75,6 +75,7 @@ endif()
 add_library(icedem_core STATIC
   src/sim/Simulation.cpp
   src/sim/Distributed.cpp
+  src/sim/MemoryWatch.cpp
   src/geometry/Builders.cpp
   src/physics/CaseLaws.cpp
   src/analysis/ThreePointBending.cpp

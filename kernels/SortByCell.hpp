@@ -83,51 +83,66 @@ inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellLis
       });
 }
 
+/// \brief One field gathered into the order `order` (new index k holds old particle order(k)),
+/// an index field mapped into the new order by `inverse`.
+template <class Fd> struct PermuteField {
+  typename Fd::view_type from, to;
+  IntView order, inverse;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int k) const {
+    const int o = order(k);
+    for (int s = 0; s < Fd::slotsOf(from); ++s)
+      for (int c = 0; c < Fd::components; ++c) {
+        const auto value = Fd::at(from, o, s, c);
+        if constexpr (Fd::has(kIndex))
+          Fd::at(to, k, s, c) = value < 0 ? -1 : inverse(value);
+        else
+          Fd::at(to, k, s, c) = value;
+      }
+  }
+};
+
+/// \brief Puts every field of `st` into the order `order`, one field at a time: a field with
+/// the role kSorted is gathered into a new View that then replaces it; any other (scratch,
+/// written before it is read) is freed and allocated again, zeroed. Only one field is ever
+/// held twice, so the sort needs the state plus its largest field, not two copies of the state.
+template <class State> void permuteState(State &st, int n, const IntView &order, const IntView &inverse) {
+  FieldTable<State>::visit([&](auto field) {
+    using Fd = decltype(field);
+    using View = typename Fd::view_type;
+    View &member = Fd::of(st);
+    const std::string label = member.label();
+    const int slots = Fd::slotsOf(member);
+    auto make = [&](const auto &alloc) {
+      if constexpr (Fd::slots == Slots::None)
+        return View(alloc, n);
+      else
+        return View(alloc, n, slots);
+    };
+    if constexpr (Fd::has(kSorted)) {
+      const View to = make(Kokkos::view_alloc(Kokkos::WithoutInitializing, label));
+      Kokkos::parallel_for("icedem::sort_permute", RangePolicy(0, n), PermuteField<Fd>{member, to, order, inverse});
+      member = to;
+    } else {
+      member = View();
+      member = make(label);
+      if (field.empty != typename Fd::value_type(0))
+        Kokkos::deep_copy(member, field.empty);
+    }
+  });
+}
+
 /// \brief Gathers every field with the role kSorted (State.hpp) into the order `order` (new
-/// index k holds old particle order(k)), index fields mapped into the new order.
+/// index k holds old particle order(k)), index fields mapped into the new order; the scratch
+/// fields start again from zero.
 inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs, const IntView &order) {
   const int n = ps.n;
-  IntView inverse("icedem::inversePermutation", n);
+  IntView inverse(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::inversePermutation"), n);
   Kokkos::parallel_for(
       "icedem::sort_inverse", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { inverse(order(k)) = k; });
-
-  ParticleState np;
-  np.allocate(n);
-  BondState nb;
-  nb.allocate(n, bs.capacity);
-  ContactState nc;
-  nc.allocate(n, cs.capacity, (int)cs.wallHistory.extent(1));
-  const ParticleState op = ps;
-  const BondState ob = bs;
-  const ContactState oc = cs;
-  Kokkos::parallel_for(
-      "icedem::sort_permute", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
-        const int o = order(k);
-        // Named here, outside the if constexpr below: nvcc's extended lambdas may not first
-        // capture a variable inside one.
-        const ParticleState &p0 = op, &p1 = np;
-        const BondState &b0 = ob, &b1 = nb;
-        const ContactState &c0 = oc, &c1 = nc;
-        const IntView &newIndex = inverse;
-        forEachField([&](auto field) {
-          using Fd = decltype(field);
-          if constexpr (Fd::has(kSorted)) {
-            const auto &from = Fd::in(p0, b0, c0);
-            const auto &to = Fd::in(p1, b1, c1);
-            for (int s = 0; s < Fd::slotsOf(from); ++s)
-              for (int c = 0; c < Fd::components; ++c) {
-                const auto value = Fd::at(from, o, s, c);
-                if constexpr (Fd::has(kIndex))
-                  Fd::at(to, k, s, c) = value < 0 ? -1 : newIndex(value);
-                else
-                  Fd::at(to, k, s, c) = value;
-              }
-          }
-        });
-      });
-  ps = np;
-  bs = nb;
-  cs = nc;
+  permuteState(ps, n, order, inverse);
+  permuteState(bs, n, order, inverse);
+  permuteState(cs, n, order, inverse);
 }
 
 } // namespace icedem

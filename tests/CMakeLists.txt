@@ -28,7 +28,8 @@ else()
     ModelRulesTest.cpp
     IsoTest.cpp
     SweepTest.cpp
-    JacketTest.cpp)
+    JacketTest.cpp
+    BenchTest.cpp)
 endif()
 if(ICEDEM_ENABLE_MPI)
   # The decomposition tests start `mpirun -np 2` and `-np 3` of the icedem binary.

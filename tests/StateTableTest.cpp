@@ -5,10 +5,12 @@
 // field is covered without an edit here.
 #include "kernels/Halo.hpp"
 #include "kernels/SortByCell.hpp"
+#include "src/sim/MemoryWatch.hpp"
 #include "src/sim/StateCheckpoint.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -181,6 +183,29 @@ TEST(StateTable, SortPermutationCarriesEveryField) {
   for (int k = 0; k < kN; ++k)
     identity[k] = k;
   expectMoved(original, s, identity, kSorted, "sorted and back");
+}
+
+TEST(StateTable, SortHoldsOneFieldTwiceAtMost) {
+  States s = filled();
+  long long state = 0, largest = 0;
+  forEachField([&](auto field) {
+    using Fd = decltype(field);
+    const auto &v = Fd::in(s.p, s.b, s.c);
+    const long long bytes = (long long)(v.span() * sizeof(typename Fd::value_type));
+    state += bytes;
+    largest = std::max(largest, bytes);
+  });
+  ASSERT_GT(state, 4 * largest); // a sort that copied the whole state at once would fail below
+  const IntView order = toView({4, 0, 6, 2, 5, 1, 3});
+  MemoryWatch watch;
+  permuteParticles(s.p, s.b, s.c, order);
+  // Beyond the state before the sort: the inverse permutation (an int a particle) and one field
+  // in both orders, each allocation rounded up to 8 bytes; afterwards, the same state (fields of
+  // the same sizes) and nothing else.
+  auto rounded = [](long long bytes) { return (bytes + 7) / 8 * 8; };
+  EXPECT_LE(watch.peak(), rounded(largest) + rounded(kN * (long long)sizeof(int)));
+  EXPECT_GT(watch.peak(), 0);
+  EXPECT_EQ(watch.inUse(), 0);
 }
 
 TEST(StateTable, RecordsCarryEveryMigratedFieldAndTheRemapDerivesTheRest) {

@@ -3,6 +3,7 @@
 // kernel; small sheets can be batched (several side by side in one engine).
 #include "../config/CaseConfig.hpp"
 #include "../run/Batch.hpp"
+#include "../sim/MemoryWatch.hpp"
 #include "../sim/Simulation.hpp"
 #include "../sim/StructureCoupling.hpp"
 #include "Commands.hpp"
@@ -96,13 +97,13 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       if (fresh)
         out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
                "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
-               "us_per_step,kernel_us_per_step,ranks\n";
+               "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts\n";
     }
     const std::string backend = Kokkos::DefaultExecutionSpace::name();
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
     if (writer)
-      std::printf("%-8s %5s %4s %10s %10s %8s %11s %11s %9s %9s %8s\n", "backend", "ranks", "K", "particles", "bonds",
-                  "steps", "p-steps/s", "b-steps/s", "B/part", "GB/s", "us/step");
+      std::printf("%-8s %5s %4s %10s %10s %8s %11s %11s %9s %9s %9s %8s\n", "backend", "ranks", "K", "particles",
+                  "bonds", "steps", "p-steps/s", "b-steps/s", "B/part", "peak B", "GB/s", "us/step");
     for (long long target : sizes) {
       // The HSVA sheet (D = 32 mm, hexagonal) of about target / batch particles, 3.5 : 2.8 like
       // the tank's, the cone 0.5 mm clear of its x+ edge and towed into it at 0.38 m/s.
@@ -142,7 +143,12 @@ int benchMain(const BenchOptions &o, const char *argv0) {
                            : o.items == "particle" ? KernelItems::Particle
                                                    : KernelItems::Auto;
       const long long before = Simulation::deviceBytesInUse();
+      // What the engine holds in its memory space: after it is built, and the most while it
+      // steps (a sort and a contact-list rebuild hold some arrays twice for a moment).
+      MemoryWatch watch;
       Simulation sim(params, merged);
+      watch.resetPeak();
+      const long long sortsBefore = sim.sorts();
       sim.timers().enabled = false;
       auto step = [&] {
         sim.step();
@@ -161,6 +167,11 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       Kokkos::fence();
       const double seconds = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       const long long used = Simulation::deviceBytesInUse();
+      // One sort and contact-list rebuild inside the watch, as a run does whenever its particles
+      // have moved half the skin (a bench sheet may not move that far in its steps). On one
+      // rank only: on several, a rebuild goes with a migration, and there is no sort.
+      if (comm.size() == 1)
+        sim.rebuildContacts(true);
       // Kernel times: a shorter pass with a fence after each kernel (slower on a GPU; kept apart).
       const int timed = std::max(10, o.steps / 5);
       sim.timers().enabled = true;
@@ -182,14 +193,18 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;
+      // Under MPI every rank holds its own share: the sums over ranks per particle.
+      const double heldB = comm.sum(double(watch.inUse())) / n, peakB = comm.sum(double(watch.peak())) / n;
+      const long long sorts = sim.sorts() - sortsBefore;
       if (!writer)
         continue;
-      std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.1f %8.1f\n", backend.c_str(), comm.size(),
-                  o.batch, n, bonds, o.steps, pps, bps, deviceB, gbps, 1e6 * seconds / o.steps);
+      std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.0f %9.1f %8.1f\n", backend.c_str(),
+                  comm.size(), o.batch, n, bonds, o.steps, pps, bps, deviceB, peakB, gbps, 1e6 * seconds / o.steps);
       std::fflush(stdout);
       out << csvQuoted(o.label) << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << ","
           << o.steps << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic
-          << "," << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "\n";
+          << "," << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "," << heldB
+          << "," << peakB << "," << sorts << "\n";
       out.flush();
     }
   }

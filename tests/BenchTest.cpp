@@ -1,0 +1,66 @@
+// `icedem bench`: its CSV row, and what the engine holds in memory while it steps, counted from
+// Kokkos' allocation events (src/sim/MemoryWatch.hpp).
+#include "CliRun.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <string>
+#include <unistd.h>
+#include <vector>
+
+using namespace icedem::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string &line) {
+  std::vector<std::string> out;
+  std::string cell;
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted) {
+      out.push_back(cell);
+      cell.clear();
+    } else
+      cell += c;
+  }
+  out.push_back(cell);
+  return out;
+}
+
+} // namespace
+
+TEST(Bench, PeakMemoryOfASortAndARebuildIsUnderHalfTheStateMore) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_bench_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string cmd = icedemBinary() + " bench " + sourceDir() +
+                          "/cases/hsva/cone_v380.toml --particles 3000 --steps 10 --warmup 10 --threads 1 -o " +
+                          out.string() + " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::istringstream csv(readFile(out / "bench.csv"));
+  std::string header, row;
+  ASSERT_TRUE(std::getline(csv, header) && std::getline(csv, row));
+  const auto names = splitCsv(header), values = splitCsv(row);
+  ASSERT_EQ(names.size(), values.size());
+  std::map<std::string, std::string> r;
+  for (size_t k = 0; k < names.size(); ++k)
+    r[names[k]] = values[k];
+  const double state = std::stod(r.at("state_bytes_per_particle"));
+  const double held = std::stod(r.at("held_bytes_per_particle"));
+  const double peak = std::stod(r.at("peak_bytes_per_particle"));
+  EXPECT_GE(std::stoi(r.at("sorts")), 1); // the bench sorts once inside the watch
+  // What the engine holds between steps is its state arrays and the cell list, which stateBytes
+  // counts; Kokkos' own buffers (reduction scratch) add a few bytes a particle at most.
+  EXPECT_NEAR(held, state, 0.02 * state);
+  // A sort and a rebuild hold some arrays twice for a moment: the new contact rows beside the
+  // old (12 slots of 32 B and a count on this sheet: 30% of the 1311 B state), and one field of
+  // the sort at a time. A sort that copied the whole state at once would double it.
+  EXPECT_GT(peak, held);
+  EXPECT_LT(peak - held, 0.5 * state);
+  fs::remove_all(out);
+}
