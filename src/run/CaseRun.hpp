@@ -80,10 +80,12 @@ struct CaseRun {
 /// \brief Every law and setting that a batch of cases must share, as text.
 std::string physicsKey(const SimParams &p);
 
-/// Bytes of device memory a bonded particle takes (its state, bond and contact rows, cell lists:
-/// 1311 B measured by `icedem bench` on its hexagonal sheet), and of host memory while the scene is built (the
-/// scene's particle and bond records, the host copies).
-constexpr double kDeviceBytesPerParticle = 1450.0, kHostBytesPerParticle = 400.0;
+/// Bytes of device memory a bonded particle takes at the most a step holds (its state, bond and
+/// contact rows and cell lists, 1311 B, and during a sort and a contact-list rebuild the new
+/// contact rows beside the old: 1723 B measured by `icedem bench` on its hexagonal sheet, with
+/// room for longer contact rows and larger cell grids), and of host memory while the scene is
+/// built (the scene's particle and bond records, the host copies).
+constexpr double kDeviceBytesPerParticle = 1900.0, kHostBytesPerParticle = 400.0;
 
 /// A run too large for the memory is bad input: refused (ConfigError) before anything is built,
 /// naming what it needs and what is free (the device's memory on a GPU, the host's on CPUs;
