@@ -35,7 +35,7 @@ std::vector<std::string> splitCsv(const std::string &line) {
 
 } // namespace
 
-TEST(Bench, PeakMemoryOfASortAndARebuildIsUnderHalfTheStateMore) {
+TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   const fs::path out = fs::temp_directory_path() / ("icedem_bench_" + std::to_string(getpid()));
   fs::remove_all(out);
   const std::string cmd = icedemBinary() + " bench " + sourceDir() +
@@ -57,10 +57,12 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsUnderHalfTheStateMore) {
   // What the engine holds between steps is its state arrays and the cell list, which stateBytes
   // counts; Kokkos' own buffers (reduction scratch) add a few bytes a particle at most.
   EXPECT_NEAR(held, state, 0.02 * state);
-  // A sort and a rebuild hold some arrays twice for a moment: the new contact rows beside the
-  // old (12 slots of 32 B and a count on this sheet: 30% of the 1311 B state), and one field of
-  // the sort at a time. A sort that copied the whole state at once would double it.
+  // A sort holds one field in both orders at a time, the largest being the contact history (12
+  // slots of 24 B on this sheet: 22% of the 1311 B state), and the inverse permutation (4 B);
+  // the rebuild that follows writes the rows in place. A rebuild beside the old list (a second
+  // set of contact rows: 388 B, 30%) would exceed the bound, and a sort that copied the whole
+  // state would double it.
   EXPECT_GT(peak, held);
-  EXPECT_LT(peak - held, 0.5 * state);
+  EXPECT_LT(peak - held, 0.27 * state);
   fs::remove_all(out);
 }

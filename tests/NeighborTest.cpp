@@ -8,6 +8,8 @@
 #include <random>
 #include <set>
 
+#include "kernels/NeighborList.hpp"
+
 using namespace icedem;
 using namespace icedem::test;
 
@@ -96,5 +98,135 @@ TEST(BruteForceNeighbors, HistoryKeptAcrossRebuildMidContact) {
     EXPECT_EQ(ha.x[i].y, hb.x[i].y);
     EXPECT_EQ(ha.f[i].x, hb.f[i].x);
     EXPECT_EQ(ha.f[i].y, hb.f[i].y);
+  }
+}
+
+namespace {
+
+/// A deep copy of a contact list (its own arrays, same sizes and values).
+ContactState copyOf(const ContactState &c) {
+  ContactState out;
+  out.allocate(int(c.count.extent(0)), c.capacity, int(c.wallHistory.extent(1)));
+  FieldTable<ContactState>::visit([&](auto field) {
+    using Fd = decltype(field);
+    Kokkos::deep_copy(Fd::of(out), Fd::of(c));
+  });
+  return out;
+}
+
+/// Distinct tangential histories in every used slot of `c` (the pairs' values are carried by
+/// id; the unused slots stay empty, as every build leaves them).
+void fillHistory(ContactState &c, unsigned seed) {
+  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.history);
+  const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.count);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1e-4, 1e-4);
+  for (size_t i = 0; i < h.extent(0); ++i)
+    for (int s = 0; s < std::min(count(i), int(h.extent(1))); ++s)
+      for (int d = 0; d < 3; ++d)
+        h(i, s, d) = u(rng);
+  Kokkos::deep_copy(c.history, h);
+}
+
+struct HostRows {
+  Kokkos::View<int *, Kokkos::HostSpace> count;
+  Kokkos::View<int **, Kokkos::HostSpace> partner, partnerId;
+  Kokkos::View<double **[3], Kokkos::HostSpace> history;
+};
+HostRows host(const ContactState &c) {
+  HostRows r;
+  r.count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.count);
+  r.partner = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.partner);
+  r.partnerId = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.partnerId);
+  r.history = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), c.history);
+  return r;
+}
+
+} // namespace
+
+// The rebuild in place (each row from its own old row) against the build beside the old list:
+// the same rows, slot for slot, with the same history, unused slots empty; and a row that
+// outgrows the capacity is put back as it was (partner indices aside), so that the longer rows
+// can be built from the old list.
+TEST(BruteForceNeighbors, InPlaceRebuildGivesTheListBuiltBesideTheOld) {
+  const Scene s = randomPacking(600, 4);
+  SimParams p = basicParams(1e5, 0.9, 0.1);
+  p.dt = 1e-6;
+  Simulation sim(p, s);
+  const ParticleState &ps = sim.particles();
+  const int n = ps.n;
+  CellGrid grid;
+  grid.nx = grid.ny = 10;
+  grid.nz = 4;
+  grid.invSize = 1.0 / 0.026; // 2 r_max + the larger skin
+  CellList cl;
+  buildCellList(ps, grid, cl);
+  const double skinOld = 0.0005, skinNew = 0.006;
+
+  // The old list, at a small skin: its longest row is the capacity of the second check.
+  ContactState none;
+  none.allocate(n, 1, 1);
+  ContactState old32;
+  old32.allocate(n, kInPlaceContactSlots, 1);
+  const int longestOld = buildContactCandidates(ps, cl, skinOld, old32, none);
+  fillHistory(old32, 7);
+  ContactState fresh32;
+  fresh32.allocate(n, kInPlaceContactSlots, -1);
+  fresh32.wallHistory = old32.wallHistory;
+  const int longestNew = buildContactCandidates(ps, cl, skinNew, fresh32, old32);
+  ASSERT_LE(longestNew, kInPlaceContactSlots);
+  ASSERT_LT(longestOld, longestNew);
+  ASSERT_GE(longestOld, 2);
+
+  // Rows long enough: the same list.
+  {
+    ContactState inPlace = copyOf(old32);
+    EXPECT_EQ(rebuildContactCandidatesInPlace(ps, cl, skinNew, inPlace), longestNew);
+    const HostRows a = host(fresh32), b = host(inPlace);
+    int carried = 0;
+    for (int i = 0; i < n; ++i) {
+      ASSERT_EQ(a.count(i), b.count(i)) << i;
+      for (int k = 0; k < kInPlaceContactSlots; ++k) {
+        ASSERT_EQ(a.partner(i, k), b.partner(i, k)) << i << " slot " << k;
+        ASSERT_EQ(a.partnerId(i, k), b.partnerId(i, k)) << i << " slot " << k;
+        for (int d = 0; d < 3; ++d)
+          ASSERT_EQ(a.history(i, k, d), b.history(i, k, d)) << i << " slot " << k;
+        carried += k < a.count(i) && a.history(i, k, 0) != 0.0 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(carried, n / 2); // histories of the old pairs did come across
+  }
+
+  // Rows of the old list's longest: the rows that outgrow it come back as they were, the others
+  // as the build beside the old gives them.
+  {
+    const int cap = longestOld;
+    ContactState old;
+    old.allocate(n, cap, 1);
+    ASSERT_EQ(buildContactCandidates(ps, cl, skinOld, old, none), cap);
+    fillHistory(old, 8);
+    ContactState fresh;
+    fresh.allocate(n, cap, -1);
+    fresh.wallHistory = old.wallHistory;
+    buildContactCandidates(ps, cl, skinNew, fresh, old);
+    ContactState inPlace = copyOf(old);
+    EXPECT_EQ(rebuildContactCandidatesInPlace(ps, cl, skinNew, inPlace), longestNew);
+    const HostRows before = host(old), a = host(fresh), b = host(inPlace);
+    int outgrown = 0;
+    for (int i = 0; i < n; ++i) {
+      const bool grew = a.count(i) > cap;
+      outgrown += grew ? 1 : 0;
+      const HostRows &expected = grew ? before : a;
+      ASSERT_EQ(expected.count(i), b.count(i)) << i;
+      for (int k = 0; k < cap; ++k) {
+        if (!grew)
+          ASSERT_EQ(expected.partner(i, k), b.partner(i, k)) << i << " slot " << k;
+        ASSERT_EQ(expected.partnerId(i, k), b.partnerId(i, k)) << i << " slot " << k;
+        for (int d = 0; d < 3; ++d)
+          ASSERT_EQ(expected.history(i, k, d), b.history(i, k, d)) << i << " slot " << k;
+      }
+    }
+    EXPECT_GT(outgrown, 0);
+    EXPECT_LT(outgrown, n);
   }
 }

@@ -81,10 +81,10 @@ struct CaseRun {
 std::string physicsKey(const SimParams &p);
 
 /// Bytes of device memory a bonded particle takes at the most a step holds (its state, bond and
-/// contact rows and cell lists, 1311 B, and during a sort and a contact-list rebuild the new
-/// contact rows beside the old: 1723 B measured by `icedem bench` on its hexagonal sheet, with
-/// room for longer contact rows and larger cell grids), and of host memory while the scene is
-/// built (the scene's particle and bond records, the host copies).
+/// contact rows and cell lists, 1311 B, and during a sort one field twice: 1627 B measured by
+/// `icedem bench` on its hexagonal sheet, with room for longer contact rows and larger cell
+/// grids), and of host memory while the scene is built (the scene's particle and bond records,
+/// the host copies).
 constexpr double kDeviceBytesPerParticle = 1900.0, kHostBytesPerParticle = 400.0;
 
 /// A run too large for the memory is bad input: refused (ConfigError) before anything is built,

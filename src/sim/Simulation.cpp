@@ -195,16 +195,23 @@ void Simulation::rebuildContacts(bool sort) {
     }
   });
   timers_.time("icedem::contact_candidates", [&] {
-    // The new list is built beside the old one, which lends it the tangential history, and
-    // then replaces it (the old one is freed: one list lives between rebuilds).
+    // Rows of up to kInPlaceContactSlots are rebuilt in place, each from its own old row (no
+    // second list: the most a rebuild holds is the state). Longer rows, and rows that outgrow
+    // their capacity, are built beside the old list, which lends them the tangential history,
+    // and then replace it. Both builds give the same list, slot for slot.
     const ContactState previous = contacts_;
     ContactState fresh;
-    fresh.allocate(n, previous.capacity, -1);
-    fresh.wallHistory = previous.wallHistory;
     // The largest row of all ranks: every rank keeps the same capacity (the records that
     // migrate hold that many contact slots).
-    const int maxCount =
-        int(comm_->max((long long)buildContactCandidates(particles_, cells_, params_.skin, fresh, previous)));
+    int maxCount = 0;
+    if (previous.capacity <= kInPlaceContactSlots && int(previous.count.extent(0)) == n) {
+      fresh = previous;
+      maxCount = int(comm_->max((long long)rebuildContactCandidatesInPlace(particles_, cells_, params_.skin, fresh)));
+    } else {
+      fresh.allocate(n, previous.capacity, -1);
+      fresh.wallHistory = previous.wallHistory;
+      maxCount = int(comm_->max((long long)buildContactCandidates(particles_, cells_, params_.skin, fresh, previous)));
+    }
     if (maxCount > fresh.capacity) {
       fresh = ContactState{};
       fresh.allocate(n, maxCount + maxCount / 4 + 1, -1);
