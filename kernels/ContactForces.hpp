@@ -47,10 +47,11 @@ template <class Law>
 KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                         const ContactLaw &law, double dt, int i, int s, Vec3 &f, Vec3 &t) {
   const int j = cs.partner(i, s);
-  if (intactBondBetween(bs, i, j)) {
-    store3(cs.history, i, s, Vec3{});
+  // A bonded pair has no contact history: its slot's history is zero from the pair's first
+  // candidate row on (a new pair starts at zero, a rebuild carries the zero by partner id) and
+  // is written only once the bond has broken, and bonds never form again. So nothing is stored.
+  if (intactBondBetween(bs, i, j))
     return false;
-  }
   const bool iIsA = ps.id(i) < ps.id(j);
   bool touching = false;
   const ContactForce r = iIsA ? pairContact<Law>(ps, law, i, j, load3(cs.history, i, s), dt, touching)

@@ -219,8 +219,9 @@ TEST(BruteForceNeighbors, InPlaceRebuildGivesTheListBuiltBesideTheOld) {
       const HostRows &expected = grew ? before : a;
       ASSERT_EQ(expected.count(i), b.count(i)) << i;
       for (int k = 0; k < cap; ++k) {
-        if (!grew)
+        if (!grew) {
           ASSERT_EQ(expected.partner(i, k), b.partner(i, k)) << i << " slot " << k;
+        }
         ASSERT_EQ(expected.partnerId(i, k), b.partnerId(i, k)) << i << " slot " << k;
         for (int d = 0; d < 3; ++d)
           ASSERT_EQ(expected.history(i, k, d), b.history(i, k, d)) << i << " slot " << k;

@@ -44,10 +44,12 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
   const double bonds = 3 * 24 + 3 * 8 + 4           // own x v w r m I id
                        + bondSlots * (4 + 1)        // partner, intact of every slot
                        + 0.5 * intactBondsPerParticle *
-                             (8 + 56                                            // rest length, state read
-                              + 2 * 56                                          // state into both rows
-                              + 2 * 48);                                        // force and torque into both rows
-  const double contacts = 4 + candidates * (4 + 2 * 24)                         // count; partner, history r+w
+                             (8 + 56     // rest length, state read
+                              + 2 * 56   // state into both rows
+                              + 2 * 48); // force and torque into both rows
+  // A candidate joined by an intact bond has no history to read or write (it is zero).
+  const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
+  const double contacts = 4 + candidates * 4 + unbonded * 2 * 24                // count; partner; history r+w
                           + bondSlots * (4 + 1) + intactBondsPerParticle * 48   // the rows' force and torque
                           + 2 * 24;                                             // f t
   const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 24; // state, xRef; f t v w; wall history
