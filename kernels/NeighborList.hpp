@@ -74,6 +74,28 @@ KOKKOS_INLINE_FUNCTION void clearSlots(const ContactState &c, int i, int from, i
   }
 }
 
+/// \brief Writes particle i's candidates into its row (the first `cap` of them, each with the
+/// tangential history that `history(jid, h)` finds for its id, zero if none) and returns how
+/// many there are (device code).
+template <class History>
+KOKKOS_INLINE_FUNCTION int writeCandidates(const ParticleState &ps, const CellList &cl, double skin,
+                                           const ContactState &c, int i, int cap, const History &history) {
+  int count = 0;
+  forEachCandidate(ps, cl, skin, i, [&](const int j) {
+    if (count < cap) {
+      const int jid = ps.id(j);
+      c.partner(i, count) = j;
+      c.partnerId(i, count) = jid;
+      double h[3] = {0.0, 0.0, 0.0};
+      history(jid, h);
+      for (int d = 0; d < 3; ++d)
+        c.history(i, count, d) = h[d];
+    }
+    ++count;
+  });
+  return count;
+}
+
 /// \brief Builds the candidate rows of `cs` (capacity as allocated) and returns the largest
 /// number of candidates found for one particle (> capacity: the caller reallocates and calls
 /// again). The rows of `prev` (the list before this build, same particle order) supply the
@@ -95,26 +117,13 @@ inline int buildContactCandidates(const ParticleState &ps, const CellList &cl, d
           return;
         }
         const int prevCount = p.count(i) < prevCap ? p.count(i) : prevCap;
-        int count = 0;
-        forEachCandidate(q, cells, skin, i, [&](const int j) {
-          if (count < cap) {
-            const int jid = q.id(j);
-            c.partner(i, count) = j;
-            c.partnerId(i, count) = jid;
-            double h0 = 0.0, h1 = 0.0, h2 = 0.0;
-            for (int s = 0; s < prevCount; ++s) {
-              if (p.partnerId(i, s) == jid) {
-                h0 = p.history(i, s, 0);
-                h1 = p.history(i, s, 1);
-                h2 = p.history(i, s, 2);
-                break;
-              }
+        const int count = writeCandidates(q, cells, skin, c, i, cap, [&](const int jid, double *h) {
+          for (int s = 0; s < prevCount; ++s)
+            if (p.partnerId(i, s) == jid) {
+              for (int d = 0; d < 3; ++d)
+                h[d] = p.history(i, s, d);
+              return;
             }
-            c.history(i, count, 0) = h0;
-            c.history(i, count, 1) = h1;
-            c.history(i, count, 2) = h2;
-          }
-          ++count;
         });
         c.count(i) = count;
         sortRowById(c, i, count < cap ? count : cap);
@@ -160,26 +169,13 @@ inline int rebuildContactCandidatesInPlace(const ParticleState &ps, const CellLi
           for (int d = 0; d < 3; ++d)
             oldHistory[s][d] = c.history(i, s, d);
         }
-        int count = 0;
-        forEachCandidate(q, cells, skin, i, [&](const int j) {
-          if (count < cap) {
-            const int jid = q.id(j);
-            c.partner(i, count) = j;
-            c.partnerId(i, count) = jid;
-            double h0 = 0.0, h1 = 0.0, h2 = 0.0;
-            for (int s = 0; s < prevCount; ++s) {
-              if (oldId[s] == jid) {
-                h0 = oldHistory[s][0];
-                h1 = oldHistory[s][1];
-                h2 = oldHistory[s][2];
-                break;
-              }
+        const int count = writeCandidates(q, cells, skin, c, i, cap, [&](const int jid, double *h) {
+          for (int s = 0; s < prevCount; ++s)
+            if (oldId[s] == jid) {
+              for (int d = 0; d < 3; ++d)
+                h[d] = oldHistory[s][d];
+              return;
             }
-            c.history(i, count, 0) = h0;
-            c.history(i, count, 1) = h1;
-            c.history(i, count, 2) = h2;
-          }
-          ++count;
         });
         if (count > localMax)
           localMax = count;

@@ -6,34 +6,12 @@
 
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
 
 using namespace icedem::test;
 namespace fs = std::filesystem;
-
-namespace {
-
-std::vector<std::string> splitCsv(const std::string &line) {
-  std::vector<std::string> out;
-  std::string cell;
-  bool quoted = false;
-  for (char c : line) {
-    if (c == '"')
-      quoted = !quoted;
-    else if (c == ',' && !quoted) {
-      out.push_back(cell);
-      cell.clear();
-    } else
-      cell += c;
-  }
-  out.push_back(cell);
-  return out;
-}
-
-} // namespace
 
 TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   const fs::path out = fs::temp_directory_path() / ("icedem_bench_" + std::to_string(getpid()));
@@ -42,10 +20,9 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
                           "/cases/hsva/cone_v380.toml --particles 3000 --steps 10 --warmup 10 --threads 1 -o " +
                           out.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-  std::istringstream csv(readFile(out / "bench.csv"));
-  std::string header, row;
-  ASSERT_TRUE(std::getline(csv, header) && std::getline(csv, row));
-  const auto names = splitCsv(header), values = splitCsv(row);
+  const auto rows = readCsv(out / "bench.csv");
+  ASSERT_EQ(rows.size(), 2u); // the header and one size
+  const auto &names = rows[0], &values = rows[1];
   ASSERT_EQ(names.size(), values.size());
   std::map<std::string, std::string> r;
   for (size_t k = 0; k < names.size(); ++k)

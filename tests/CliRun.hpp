@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <vector>
 
 namespace icedem::test {
 
@@ -36,6 +37,30 @@ inline std::string readFile(const std::filesystem::path &p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+/// The rows of a CSV file, each split at the commas outside double quotes (quotes dropped).
+inline std::vector<std::vector<std::string>> readCsv(const std::filesystem::path &p) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(p);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cur;
+    bool quoted = false;
+    for (const char ch : line) {
+      if (ch == '"')
+        quoted = !quoted;
+      else if (ch == ',' && !quoted) {
+        cells.push_back(cur);
+        cur.clear();
+      } else
+        cur += ch;
+    }
+    cells.push_back(cur);
+    rows.push_back(cells);
+  }
+  return rows;
 }
 
 /// The number stored under `key` in a summary.json text (a test failure if absent).

@@ -94,29 +94,6 @@ std::string smallHsva() {
          " --set run.snapshot_interval=0 --set \"structure.position=[0.935, 0.4, 0.0]\"";
 }
 
-std::vector<std::vector<std::string>> readCsv(const fs::path &p) {
-  std::vector<std::vector<std::string>> rows;
-  std::ifstream in(p);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::string cur;
-    bool q = false;
-    for (const char ch : line) {
-      if (ch == '"')
-        q = !q;
-      else if (ch == ',' && !q) {
-        cells.push_back(cur);
-        cur.clear();
-      } else
-        cur += ch;
-    }
-    cells.push_back(cur);
-    rows.push_back(cells);
-  }
-  return rows;
-}
-
 size_t column(const std::vector<std::string> &header, const std::string &name) {
   for (size_t k = 0; k < header.size(); ++k)
     if (header[k] == name)
@@ -136,7 +113,7 @@ TEST(Sweep, ConeAnglesRunAsOneBatchWithTheLoadsEachGivesAlone) {
   fs::remove_all(out);
   const auto r = sweepCli(smallHsva() + " --vary structure.upward_angle=55,70 -q --no-chart -o " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
-  const auto rows = readCsv(out / "sweep.csv");
+  const auto rows = icedem::test::readCsv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u) << r.out;
   const auto &h = rows[0];
   EXPECT_EQ(h[2], "structure.upward_angle");
@@ -168,7 +145,7 @@ TEST(Sweep, VariantsOfOtherLawsRunAsBatchesOfTheirOwnAndASweepGoesOn) {
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_TRUE(fs::exists(out / "batch1" / "00_sigma_b_max-0.1e6" / "summary.json"));
   ASSERT_TRUE(fs::exists(out / "batch2" / "01_sigma_b_max-0.5e6" / "summary.json"));
-  const auto rows = readCsv(out / "sweep.csv");
+  const auto rows = icedem::test::readCsv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u);
   const auto &h = rows[0];
   const double weak = std::stod(rows[1][column(h, "F0_N")]), strong = std::stod(rows[2][column(h, "F0_N")]);
@@ -201,7 +178,7 @@ TEST(Sweep, AnInterruptedSweepGoesOnFromItsCheckpoint) {
   EXPECT_EQ(stopped.at("status"), "\"interrupted\"");
   const auto again = sweepCli(smallHsva() + " --vary structure.upward_angle=55,70 -q --no-chart -o " + out.string());
   ASSERT_EQ(again.status, 0) << again.err;
-  const auto rows = readCsv(out / "sweep.csv");
+  const auto rows = icedem::test::readCsv(out / "sweep.csv");
   ASSERT_EQ(rows.size(), 3u);
   const auto &h = rows[0];
   for (size_t k = 1; k < 3; ++k) {
