@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 #include <set>
+#include <utility>
 
 #include "kernels/NeighborList.hpp"
 
@@ -128,10 +129,13 @@ void fillHistory(ContactState &c, unsigned seed) {
   Kokkos::deep_copy(c.history, h);
 }
 
+/// A host copy of a View of the contact list (in the device's layout).
+template <class V>
+using HostCopy = decltype(Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), std::declval<V>()));
 struct HostRows {
-  Kokkos::View<int *, Kokkos::HostSpace> count;
-  Kokkos::View<int **, Kokkos::HostSpace> partner, partnerId;
-  Kokkos::View<double **[3], Kokkos::HostSpace> history;
+  HostCopy<decltype(ContactState::count)> count;
+  HostCopy<decltype(ContactState::partner)> partner, partnerId;
+  HostCopy<decltype(ContactState::history)> history;
 };
 HostRows host(const ContactState &c) {
   HostRows r;
