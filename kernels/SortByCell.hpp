@@ -102,11 +102,48 @@ template <class Fd> struct PermuteField {
   }
 };
 
+/// \brief One slot of a field through a scratch column: gathered into `column` in the new order
+/// (an index mapped by `inverse`), then put back into the field in place.
+template <class Fd> struct PermuteSlot {
+  using Column = Kokkos::View<typename Fd::value_type **, MemSpace>;
+  typename Fd::view_type field;
+  Column column;
+  IntView order, inverse;
+  int slot;
+
+  struct Gather {};
+  struct Put {};
+  KOKKOS_INLINE_FUNCTION void operator()(Gather, const int k) const {
+    const int o = order(k);
+    for (int c = 0; c < Fd::components; ++c) {
+      const auto value = Fd::at(field, o, slot, c);
+      if constexpr (Fd::has(kIndex))
+        column(k, c) = value < 0 ? -1 : inverse(value);
+      else
+        column(k, c) = value;
+    }
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(Put, const int k) const {
+    for (int c = 0; c < Fd::components; ++c)
+      Fd::at(field, k, slot, c) = column(k, c);
+  }
+};
+
+/// \brief Fields of slots larger than this many bytes are sorted one slot at a time (the contact
+/// history of 12 slots from about 58 000 particles on). Two launches a slot cost nothing against
+/// the steps between two sorts there; smaller fields, whose second copy costs little memory,
+/// keep one launch each.
+constexpr long long kSortBySlotAbove = 16LL << 20;
+
 /// \brief Puts every field of `st` into the order `order`, one field at a time: a field with
 /// the role kSorted is gathered into a new View that then replaces it; any other (scratch,
 /// written before it is read) is freed and allocated again, zeroed. Only one field is ever
 /// held twice, so the sort needs the state plus its largest field, not two copies of the state.
-template <class State> void permuteState(State &st, int n, const IntView &order, const IntView &inverse) {
+/// A field of slots larger than `bySlotAbove` bytes is sorted in place, one slot at a time
+/// through a scratch column of one slot (two kernels a slot instead of one a field): the sort
+/// then needs one slot beside the state, not a field.
+template <class State>
+void permuteState(State &st, int n, const IntView &order, const IntView &inverse, long long bySlotAbove) {
   FieldTable<State>::visit([&](auto field) {
     using Fd = decltype(field);
     using View = typename Fd::view_type;
@@ -120,6 +157,18 @@ template <class State> void permuteState(State &st, int n, const IntView &order,
         return View(alloc, n, slots);
     };
     if constexpr (Fd::has(kSorted)) {
+      const long long bytes = (long long)(member.span() * sizeof(typename Fd::value_type));
+      if (Fd::slots != Slots::None && bytes > bySlotAbove) {
+        using Slot = PermuteSlot<Fd>;
+        const typename Slot::Column column(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::sortColumn"), n,
+                                           Fd::components);
+        for (int s = 0; s < slots; ++s) {
+          const Slot k{member, column, order, inverse, s};
+          Kokkos::parallel_for("icedem::sort_permute", Kokkos::RangePolicy<ExecSpace, typename Slot::Gather>(0, n), k);
+          Kokkos::parallel_for("icedem::sort_permute", Kokkos::RangePolicy<ExecSpace, typename Slot::Put>(0, n), k);
+        }
+        return;
+      }
       const View to = make(Kokkos::view_alloc(Kokkos::WithoutInitializing, label));
       Kokkos::parallel_for("icedem::sort_permute", RangePolicy(0, n), PermuteField<Fd>{member, to, order, inverse});
       member = to;
@@ -134,15 +183,17 @@ template <class State> void permuteState(State &st, int n, const IntView &order,
 
 /// \brief Gathers every field with the role kSorted (State.hpp) into the order `order` (new
 /// index k holds old particle order(k)), index fields mapped into the new order; the scratch
-/// fields start again from zero.
-inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs, const IntView &order) {
+/// fields start again from zero. Fields of slots larger than `bySlotAbove` bytes go one slot at
+/// a time (permuteState).
+inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs, const IntView &order,
+                             long long bySlotAbove = kSortBySlotAbove) {
   const int n = ps.n;
   IntView inverse(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::inversePermutation"), n);
   Kokkos::parallel_for(
       "icedem::sort_inverse", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { inverse(order(k)) = k; });
-  permuteState(ps, n, order, inverse);
-  permuteState(bs, n, order, inverse);
-  permuteState(cs, n, order, inverse);
+  permuteState(ps, n, order, inverse, bySlotAbove);
+  permuteState(bs, n, order, inverse, bySlotAbove);
+  permuteState(cs, n, order, inverse, bySlotAbove);
 }
 
 } // namespace icedem

@@ -169,43 +169,60 @@ TEST(StateTable, FilledFieldsAreDistinct) {
 }
 
 TEST(StateTable, SortPermutationCarriesEveryField) {
-  const States original = filled();
-  const std::vector<int> order = {4, 0, 6, 2, 5, 1, 3};
-  std::vector<int> back(kN);
-  for (int k = 0; k < kN; ++k)
-    back[order[k]] = k;
-  States s = filled();
-  permuteParticles(s.p, s.b, s.c, toView(order));
-  const int compared = expectMoved(original, s, order, kSorted, "sorted");
-  EXPECT_EQ(compared, fieldsWithRole(kSorted));
-  permuteParticles(s.p, s.b, s.c, toView(back));
-  std::vector<int> identity(kN);
-  for (int k = 0; k < kN; ++k)
-    identity[k] = k;
-  expectMoved(original, s, identity, kSorted, "sorted and back");
+  // Each field in one piece, and every field of slots one slot at a time (as large fields go).
+  for (const long long bySlotAbove : {kSortBySlotAbove, 0LL}) {
+    const std::string how = bySlotAbove > 0 ? "by field" : "by slot";
+    const States original = filled();
+    const std::vector<int> order = {4, 0, 6, 2, 5, 1, 3};
+    std::vector<int> back(kN);
+    for (int k = 0; k < kN; ++k)
+      back[order[k]] = k;
+    States s = filled();
+    permuteParticles(s.p, s.b, s.c, toView(order), bySlotAbove);
+    const int compared = expectMoved(original, s, order, kSorted, "sorted " + how);
+    EXPECT_EQ(compared, fieldsWithRole(kSorted));
+    permuteParticles(s.p, s.b, s.c, toView(back), bySlotAbove);
+    std::vector<int> identity(kN);
+    for (int k = 0; k < kN; ++k)
+      identity[k] = k;
+    expectMoved(original, s, identity, kSorted, "sorted and back " + how);
+  }
 }
 
 TEST(StateTable, SortHoldsOneFieldTwiceAtMost) {
   States s = filled();
-  long long state = 0, largest = 0;
+  long long state = 0, largest = 0, largestColumn = 0;
   forEachField([&](auto field) {
     using Fd = decltype(field);
     const auto &v = Fd::in(s.p, s.b, s.c);
     const long long bytes = (long long)(v.span() * sizeof(typename Fd::value_type));
     state += bytes;
     largest = std::max(largest, bytes);
+    // One particle field, or one slot of a field of slots: what a sort by slot holds twice.
+    largestColumn = std::max(largestColumn, Fd::slots == Slots::None ? bytes : bytes / Fd::slotsOf(v));
   });
   ASSERT_GT(state, 4 * largest); // a sort that copied the whole state at once would fail below
-  const IntView order = toView({4, 0, 6, 2, 5, 1, 3});
-  MemoryWatch watch;
-  permuteParticles(s.p, s.b, s.c, order);
-  // Beyond the state before the sort: the inverse permutation (an int a particle) and one field
-  // in both orders, each allocation rounded up to 8 bytes; afterwards, the same state (fields of
-  // the same sizes) and nothing else.
+  ASSERT_GT(largest, 2 * largestColumn);
   auto rounded = [](long long bytes) { return (bytes + 7) / 8 * 8; };
-  EXPECT_LE(watch.peak(), rounded(largest) + rounded(kN * (long long)sizeof(int)));
-  EXPECT_GT(watch.peak(), 0);
-  EXPECT_EQ(watch.inUse(), 0);
+  const long long inverse = rounded(kN * (long long)sizeof(int));
+  const IntView order = toView({4, 0, 6, 2, 5, 1, 3});
+  {
+    MemoryWatch watch;
+    permuteParticles(s.p, s.b, s.c, order);
+    // Beyond the state before the sort: the inverse permutation (an int a particle) and one
+    // field in both orders, each allocation rounded up to 8 bytes; afterwards, the same state
+    // (fields of the same sizes) and nothing else.
+    EXPECT_LE(watch.peak(), rounded(largest) + inverse);
+    EXPECT_GT(watch.peak(), 0);
+    EXPECT_EQ(watch.inUse(), 0);
+  }
+  {
+    MemoryWatch watch;
+    permuteParticles(s.p, s.b, s.c, order, 0);
+    // Every field of slots one slot at a time: one slot's column beside the state.
+    EXPECT_LE(watch.peak(), rounded(largestColumn) + inverse);
+    EXPECT_EQ(watch.inUse(), 0);
+  }
 }
 
 TEST(StateTable, RecordsCarryEveryMigratedFieldAndTheRemapDerivesTheRest) {
