@@ -80,12 +80,13 @@ struct CaseRun {
 /// \brief Every law and setting that a batch of cases must share, as text.
 std::string physicsKey(const SimParams &p);
 
-/// Bytes of device memory a bonded particle takes at the most a step holds (its state, bond and
-/// contact rows and cell lists, 1311 B, and during a sort one field twice: 1627 B measured by
-/// `icedem bench` on its hexagonal sheet, with room for longer contact rows and larger cell
-/// grids), and of host memory while the scene is built (the scene's particle and bond records,
-/// the host copies).
-constexpr double kDeviceBytesPerParticle = 1900.0, kHostBytesPerParticle = 400.0;
+/// Bytes of device memory a bonded particle takes at the most a step holds on a sheet large
+/// enough for memory to matter (its state, bond and contact rows and cell lists, 1311 B, and
+/// during a sort one particle field or one slot twice: 1363 B measured by `icedem bench` on its
+/// hexagonal sheet of 1e6 particles), with room for contact rows that grow in rubble (four more
+/// slots: 128 B), and of host memory while the scene is built (the scene's particle and bond
+/// records, the host copies).
+constexpr double kDeviceBytesPerParticle = 1600.0, kHostBytesPerParticle = 400.0;
 
 /// A run too large for the memory is bad input: refused (ConfigError) before anything is built,
 /// naming what it needs and what is free (the device's memory on a GPU, the host's on CPUs;
