@@ -145,12 +145,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
                            : o.items == "particle" ? KernelItems::Particle
                                                    : KernelItems::Auto;
       const long long before = Simulation::deviceBytesInUse();
-      // What the engine holds in its memory space: after it is built, and the most while it
-      // steps (a sort and a contact-list rebuild hold some arrays twice for a moment).
-      MemoryWatch watch;
       Simulation sim(params, merged);
-      watch.resetPeak();
-      const long long sortsBefore = sim.sorts();
       sim.timers().enabled = false;
       auto step = [&] {
         sim.step();
@@ -169,11 +164,22 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       Kokkos::fence();
       const double seconds = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       const long long used = Simulation::deviceBytesInUse();
-      // One sort and contact-list rebuild inside the watch, as a run does whenever its particles
-      // have moved half the skin (a bench sheet may not move that far in its steps). On one
-      // rank only: on several, a rebuild goes with a migration, and there is no sort.
-      if (comm.size() == 1)
+      // The most the engine holds: one sort and contact-list rebuild, as a run does whenever its
+      // particles have moved half the skin, watched through Kokkos' allocation events (a sort
+      // and a rebuild hold some arrays twice for a moment). The watch is on for this alone, so
+      // the timed steps pass no profiling hook. On one rank only: on several, a rebuild goes
+      // with a migration, and there is no sort.
+      const double stateBefore = double(sim.stateBytes());
+      double heldBytes = stateBefore, peakBytes = stateBefore;
+      long long sorts = 0;
+      if (comm.size() == 1) {
+        MemoryWatch watch;
+        const long long sortsBefore = sim.sorts();
         sim.rebuildContacts(true);
+        sorts = sim.sorts() - sortsBefore;
+        heldBytes = stateBefore + double(watch.inUse());
+        peakBytes = stateBefore + double(watch.peak());
+      }
       // Kernel times: a shorter pass with a fence after each kernel (slower on a GPU; kept apart).
       const int timed = std::max(10, o.steps / 5);
       sim.timers().enabled = true;
@@ -196,8 +202,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;
       // Under MPI every rank holds its own share: the sums over ranks per particle.
-      const double heldB = comm.sum(double(watch.inUse())) / n, peakB = comm.sum(double(watch.peak())) / n;
-      const long long sorts = sim.sorts() - sortsBefore;
+      const double heldB = comm.sum(heldBytes) / n, peakB = comm.sum(peakBytes) / n;
       if (!writer)
         continue;
       std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.0f %9.1f %8.1f\n", backend.c_str(),

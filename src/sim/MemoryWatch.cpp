@@ -78,9 +78,5 @@ long long MemoryWatch::peak() const {
   const std::lock_guard<std::mutex> hold(gLock);
   return gPeak;
 }
-void MemoryWatch::resetPeak() {
-  const std::lock_guard<std::mutex> hold(gLock);
-  gPeak = gInUse;
-}
 
 } // namespace icedem
