@@ -32,7 +32,8 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   const double peak = std::stod(r.at("peak_bytes_per_particle"));
   EXPECT_GE(std::stoi(r.at("sorts")), 1); // the bench sorts once inside the watch
   // What the engine holds between steps is its state arrays and the cell list, which stateBytes
-  // counts; Kokkos' own buffers (reduction scratch) add a few bytes a particle at most.
+  // counts; the sort and the rebuild leave it as large as they found it (their arrays of the
+  // same sizes, their scratch freed).
   EXPECT_NEAR(held, state, 0.02 * state);
   // A sort holds one field in both orders at a time, the largest being the contact history (12
   // slots of 24 B on this sheet: 22% of the 1311 B state), and the inverse permutation (4 B);
