@@ -37,6 +37,26 @@ KOKKOS_FORCEINLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
   return -1;
 }
 
+/// \brief The bond in slot s of particle i's row (partner j), evaluated from that row's state with
+/// its operands in canonical order (iIsA: i has the lower id). Either row of a bond gives the same
+/// bits: both hold the same state.
+KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateSlot(const ParticleState &ps, const BondState &bs, const BondLaw &law,
+                                                   double dt, int i, int s, int j, bool iIsA) {
+  const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
+  BondIncrement old;
+  old.shear = load3(bs.shear, i, s);
+  old.bending = load3(bs.bending, i, s);
+  old.twist = bs.twist(i, s);
+  return evaluateBond(law, pair, bs.restLength(i, s), old, dt);
+}
+
+/// \brief Writes a bond's new incremental state into slot s of particle i's row.
+KOKKOS_FORCEINLINE_FUNCTION void storeSlotState(const BondState &bs, int i, int s, const BondIncrement &state) {
+  store3(bs.shear, i, s, state.shear);
+  store3(bs.bending, i, s, state.bending);
+  bs.twist(i, s) = state.twist;
+}
+
 /// \brief One bond slot's part of the bond kernel: evaluates the bond in slot s of particle i's
 /// row if this row is the one that evaluates it. Returns false at the row's first empty slot.
 struct BondSlotKernel {
@@ -55,21 +75,14 @@ struct BondSlotKernel {
     if (!bs.intact(i, s))
       return true;
     const int m = ghost ? -1 : mirrorSlot(bs, j, i);
-    const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
-    BondIncrement old;
-    old.shear = load3(bs.shear, i, s);
-    old.bending = load3(bs.bending, i, s);
-    old.twist = bs.twist(i, s);
-    const BondForce r = evaluateBond(law, pair, bs.restLength(i, s), old, dt);
+    const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
     if (r.broken) {
       bs.intact(i, s) = 0;
       if (m >= 0)
         bs.intact(j, m) = 0;
       return true;
     }
-    store3(bs.shear, i, s, r.state.shear);
-    store3(bs.bending, i, s, r.state.bending);
-    bs.twist(i, s) = r.state.twist;
+    storeSlotState(bs, i, s, r.state);
     if (iIsA) {
       store3(bs.force, i, s, r.forceOnA);
       store3(bs.torque, i, s, r.torqueOnA);
@@ -78,15 +91,39 @@ struct BondSlotKernel {
       store3(bs.torque, i, s, r.torqueOnB);
     }
     if (m >= 0) {
-      store3(bs.shear, j, m, r.state.shear);
-      store3(bs.bending, j, m, r.state.bending);
-      bs.twist(j, m) = r.state.twist;
+      storeSlotState(bs, j, m, r.state);
       store3(bs.force, j, m, -r.forceOnA);
       store3(bs.torque, j, m, r.torqueOnB);
     }
     return true;
   }
 };
+
+/// \brief Particle i's intact bonds, each evaluated from i's own row, summed into f and t in slot
+/// order (device code, KernelItems::Fused). A bond is then evaluated from both of its ends, each
+/// end writing only its own row: the two evaluations take the same operands in the same order
+/// from the same state, so they agree bit for bit on the new state and the break, and the sum is
+/// the one gatherBondForces makes of the rows that one evaluation writes. Nothing is written to
+/// the rows' force and torque.
+KOKKOS_INLINE_FUNCTION void ownSideBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law,
+                                              double dt, int i, Vec3 &f, Vec3 &t) {
+  for (int s = 0; s < bs.capacity; ++s) {
+    const int j = bs.partner(i, s);
+    if (j < 0)
+      break;
+    if (!bs.intact(i, s))
+      continue;
+    const bool iIsA = ps.id(i) < ps.id(j);
+    const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
+    if (r.broken) {
+      bs.intact(i, s) = 0;
+      continue;
+    }
+    storeSlotState(bs, i, s, r.state);
+    f += iIsA ? r.forceOnA : -r.forceOnA;
+    t += iIsA ? r.torqueOnA : r.torqueOnB;
+  }
+}
 
 /// \brief Evaluates every intact bond once, from its lower-id particle (kernel "icedem::bonds"):
 /// its new incremental state and its break decision go into both rows, and the force and torque

@@ -95,4 +95,35 @@ void computeContactForces(Law, const ParticleState &ps, const BondState &bs, con
       });
 }
 
+/// \brief Bond and contact forces of every owned particle in one kernel (KernelItems::Fused,
+/// "icedem::bonds_contacts"), one item per particle: its intact bonds evaluated from its own row
+/// (ownSideBondForces: each bond from both ends, each end writing only its own row, so no bond
+/// forces go through memory), then its touching candidates in slot order. The same bits as
+/// computeBondForces followed by computeContactForces: the same sums in the same order.
+template <class Law>
+void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
+                                 const BondLaw &bondLaw, const ContactLaw &law, double dt) {
+  const int cap = cs.capacity, n = ps.nOwned;
+  Kokkos::parallel_for(
+      "icedem::bonds_contacts", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
+        Vec3 fb, tb, f, t;
+        if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
+          store3(ps.f, i, f);
+          store3(ps.t, i, t);
+          return;
+        }
+        ownSideBondForces(ps, bs, bondLaw, dt, i, fb, tb);
+        const int count = cs.count(i) < cap ? cs.count(i) : cap;
+        for (int s = 0; s < count; ++s) {
+          Vec3 fc, tc;
+          if (slotContact<Law>(ps, bs, cs, law, dt, i, s, fc, tc)) {
+            f += fc;
+            t += tc;
+          }
+        }
+        store3(ps.f, i, fb + f);
+        store3(ps.t, i, tb + t);
+      });
+}
+
 } // namespace icedem

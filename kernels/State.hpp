@@ -98,6 +98,9 @@ struct ParticleState {
 /// the canonical frame (acting on the lower-id particle) so that both rows hold the same numbers.
 struct BondState {
   int capacity = 0;
+  /// false: the force and torque rows (the scratch fields) get no slots, for an engine whose
+  /// kernels never write them (KernelItems::Fused); allocate and the sort keep it so.
+  bool forceRows = true;
   ICEDEM_BOND_FIELDS(ICEDEM_DECLARE_FIELD)
 
   void allocate(int n, int cap);
@@ -220,13 +223,13 @@ constexpr int particleComponentsWithRole(unsigned role) { return 0 ICEDEM_PARTIC
 #undef ICEDEM_COUNT_COMPONENTS
 
 /// \brief Allocates every field of `st` for n particles (Views zeroed, then set to the field's
-/// empty value where that is not zero) with `slots(s)` entries per row of slots s; a field whose
-/// slot count is negative is left as it is.
+/// empty value where that is not zero) with `slots(s, roles)` entries per row of a field of slots
+/// s and those roles; a field whose slot count is negative is left as it is.
 template <class State, class SlotCount> void allocateFields(State &st, int n, const SlotCount &slots) {
   FieldTable<State>::visit([&](auto field) {
     using Fd = decltype(field);
     using View = typename Fd::view_type;
-    const int count = slots(Fd::slots);
+    const int count = slots(Fd::slots, Fd::roles);
     if (count < 0)
       return;
     const std::string label = std::string("icedem::") + field.name;
@@ -242,17 +245,17 @@ template <class State, class SlotCount> void allocateFields(State &st, int n, co
 inline void ParticleState::allocate(int count, int owned) {
   n = count;
   nOwned = owned < 0 ? count : owned;
-  allocateFields(*this, n, [](Slots) { return 1; });
+  allocateFields(*this, n, [](Slots, unsigned) { return 1; });
 }
 
 inline void BondState::allocate(int n, int cap) {
   capacity = cap;
-  allocateFields(*this, n, [&](Slots) { return cap; });
+  allocateFields(*this, n, [&](Slots, unsigned roles) { return roles == kScratch && !forceRows ? 0 : cap; });
 }
 
 inline void ContactState::allocate(int n, int cap, int nWalls) {
   capacity = cap;
-  allocateFields(*this, n, [&](Slots s) {
+  allocateFields(*this, n, [&](Slots s, unsigned) {
     return s == Slots::Wall ? (nWalls < 0 ? -1 : nWalls > 0 ? nWalls : 1) : cap;
   });
 }

@@ -12,13 +12,14 @@ using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
 
-/// \brief How the bond kernel spreads its work over threads. Either choice gives the same result
-/// bit for bit (each bond is evaluated by one item, whose writes no other item reads); only the
-/// speed differs.
+/// \brief How the bond and contact kernels spread their work over threads. Every choice gives the
+/// same result bit for bit (each bond's evaluations take the same operands in the same order, and
+/// each particle sums its forces in slot order); only the speed differs.
 enum class KernelItems {
   Auto,     ///< the engine's choice by backend and size (kernelItemsFor); never passed to a kernel
-  Particle, ///< one item per particle, which walks its bond row
-  Slot,     ///< one item per bond slot
+  Particle, ///< bond kernel: one item per particle, which walks its row, each bond evaluated once
+  Slot,     ///< bond kernel: one item per bond slot, each bond evaluated once
+  Fused,    ///< one kernel of bonds and contacts, one item per particle, each bond from both ends
 };
 
 /// \brief Below this many owned particles a GPU (LayoutLeft rows) takes KernelItems::Slot. On an

@@ -67,21 +67,39 @@ TEST(Determinism, ResortingChangesNothing) {
 }
 
 // The bond kernel spread over particles or over bond slots (the GPUs' small-sheet choice)
-// evaluates every bond once with the same arithmetic: the impact, which breaks bonds and makes
-// new contacts, ends bit for bit the same.
+// evaluates every bond once with the same arithmetic, and the fused kernel evaluates each bond
+// from both of its ends with that arithmetic again: the impact, which breaks bonds and makes new
+// contacts, ends bit for bit the same all three ways.
 TEST(Determinism, KernelItemsChangeNothing) {
-  Simulation byParticle = defaultCase(20, KernelItems::Particle), bySlot = defaultCase(20, KernelItems::Slot);
+  Simulation byParticle = defaultCase(20, KernelItems::Particle), bySlot = defaultCase(20, KernelItems::Slot),
+             fused = defaultCase(20, KernelItems::Fused);
   const long long bondsBefore = byParticle.intactBonds();
   byParticle.advance(3000);
   bySlot.advance(3000);
-  const HostParticles hp = byParticle.hostParticles(), hs = bySlot.hostParticles();
+  fused.advance(3000);
+  const HostParticles hp = byParticle.hostParticles(), hs = bySlot.hostParticles(), hf = fused.hostParticles();
   EXPECT_TRUE(bitEqual(hp.x, hs.x));
   EXPECT_TRUE(bitEqual(hp.v, hs.v));
   EXPECT_TRUE(bitEqual(hp.w, hs.w));
   EXPECT_TRUE(bitEqual(hp.intactBonds, hs.intactBonds));
+  EXPECT_TRUE(bitEqual(hp.x, hf.x));
+  EXPECT_TRUE(bitEqual(hp.v, hf.v));
+  EXPECT_TRUE(bitEqual(hp.w, hf.w));
+  EXPECT_TRUE(bitEqual(hp.intactBonds, hf.intactBonds));
+  // Both rows of every bond still hold the same state: the checkpoints agree in every bond array.
+  CheckpointData cp, cf;
+  byParticle.saveState(cp, "engine");
+  fused.saveState(cf, "engine");
+  for (const char *name : {"engine/bond_shear", "engine/bond_bending", "engine/bond_twist"})
+    EXPECT_TRUE(bitEqual(cp.d(name), cf.d(name))) << name;
+  EXPECT_TRUE(bitEqual(cp.b("engine/bond_intact"), cf.b("engine/bond_intact")));
   // The comparison covers broken bonds and the striker's contacts.
   EXPECT_LT(byParticle.intactBonds(), bondsBefore);
   EXPECT_GT(hp.v.back().z, -6.0 + 0.01);
+  // The fused engine holds no force and torque rows: 48 bytes a bond slot less, sorts included.
+  EXPECT_GT(fused.sorts(), 1);
+  EXPECT_EQ(byParticle.stateBytes() - fused.stateBytes(),
+            (long long)byParticle.particleCount() * byParticle.bondCapacity() * 48);
 }
 
 TEST(Determinism, ThreadCountChangesNothing) {

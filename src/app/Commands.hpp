@@ -27,7 +27,7 @@ struct BenchOptions {
   int steps = 2000, warmup = 500;
   int batch = 1;              ///< sheets side by side in one engine (each of sizes / batch)
   int threads = 0;            ///< 0: the backend's default
-  std::string items = "auto"; ///< work items of the bond kernel: auto, particle, slot
+  std::string items = "auto"; ///< work items of the bond and contact kernels: auto, particle, slot, fused
   std::string outDir = "runs/bench";
   std::string label;             ///< free text for the CSV (machine, card, date)
   std::vector<std::string> sets; ///< key=value overrides of the case

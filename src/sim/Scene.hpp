@@ -71,7 +71,7 @@ struct SimParams {
   int sortInterval = 100;                      ///< steps between sort-by-cell; 0 = never
   int contactCapacity = 12;                    ///< first size of the candidate rows (grows on overflow)
   int decompositionAxis = 1;                   ///< MPI runs: the axis cut into one slab per rank (0 x, 1 y)
-  KernelItems kernelItems = KernelItems::Auto; ///< work items of the bond kernel (no effect on results)
+  KernelItems kernelItems = KernelItems::Auto; ///< work items of the bond and contact kernels (no effect on results)
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

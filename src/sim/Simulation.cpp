@@ -88,6 +88,10 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
 
+  // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
+  // they are allocated without slots.
+  items_ = params_.kernelItems == KernelItems::Auto ? kernelItemsFor(n / comm_->size()) : params_.kernelItems;
+  bonds_.forceRows = items_ != KernelItems::Fused;
   if (distributed()) {
     distributeScene(scene, rowCount);
   } else {
@@ -226,14 +230,21 @@ void Simulation::rebuildContacts(bool sort) {
 
 void Simulation::computeForces(double atTime, bool kick) {
   const double dt = params_.dt;
-  const KernelItems items =
-      params_.kernelItems == KernelItems::Auto ? kernelItemsFor(particles_.nOwned) : params_.kernelItems;
-  timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
-  timers_.time("icedem::contacts", [&] {
-    withContactLaw(params_.contactModel, [&](auto law) {
-      computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt);
+  const KernelItems items = kernelItems();
+  if (items == KernelItems::Fused) {
+    timers_.time("icedem::bonds_contacts", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) {
+        computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt);
+      });
     });
-  });
+  } else {
+    timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
+    timers_.time("icedem::contacts", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) {
+        computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt);
+      });
+    });
+  }
   for (int k = 0; k < nWalls_; ++k)
     if (!externalMotion_[k]) {
       motion_.offset[k] = atTime * wallVelocity_[k];

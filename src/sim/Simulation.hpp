@@ -140,6 +140,9 @@ public:
   /// Mean number of contact candidates per particle (the current Verlet list).
   double meanContactCandidates() const;
   int bondCapacity() const { return bonds_.capacity; }
+  /// The work items the bond and contact kernels take (KernelItems::Auto resolved when the engine
+  /// is made, from the particles a rank holds then; fixed for the engine's life).
+  KernelItems kernelItems() const { return items_; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
   static long long deviceBytesInUse();
   /// Memory free for the simulation's arrays: the device's (cudaMemGetInfo) on CUDA, the host's
@@ -201,6 +204,7 @@ private:
   long long haloRebuildChecks_ = 0, haloUpdateChecks_ = 0;
 
   SimParams params_;
+  KernelItems items_ = KernelItems::Particle;
   ParticleState particles_;
   BondState bonds_;
   ContactState contacts_;
