@@ -73,6 +73,9 @@ TEST(Mpi, TwoAndThreeRanksGiveTheOneRankTrajectoryBitForBit) {
   ASSERT_EQ(runOn(1, hsva, out / "one"), 0);
   ASSERT_EQ(runOn(2, hsva, out / "two"), 0);
   ASSERT_EQ(runOn(3, hsva, out / "three"), 0);
+  // The fused kernel on two ranks: a bond to a ghost is evaluated from this rank's end, as every
+  // bond is there.
+  ASSERT_EQ(runOn(2, hsva + " --set run.kernel_items=fused", out / "two_fused"), 0);
   const std::string s1 = readFile(out / "one" / "summary.json"), s2 = readFile(out / "two" / "summary.json");
   EXPECT_EQ(jsonNumber(s2, "ranks"), 2);
   // Bonds broke and the cone was loaded: the comparison covers breaking and contact.
@@ -80,12 +83,14 @@ TEST(Mpi, TwoAndThreeRanksGiveTheOneRankTrajectoryBitForBit) {
   EXPECT_GT(jsonNumber(s1, "F0_N"), 1.0);
   EXPECT_EQ(differing(out / "one" / "checkpoint.h5", out / "two" / "checkpoint.h5"), 0);
   EXPECT_EQ(differing(out / "one" / "checkpoint.h5", out / "three" / "checkpoint.h5"), 0);
+  EXPECT_EQ(differing(out / "one" / "checkpoint.h5", out / "two_fused" / "checkpoint.h5"), 0);
   // The load statistics and the record files are those of the one-rank run.
   for (const char *key : {"F0_N", "Fb_N", "mean_N", "std_N", "bonds_intact", "steps"})
     EXPECT_EQ(jsonNumber(s1, key), jsonNumber(s2, key)) << key;
   EXPECT_EQ(readFile(out / "one" / "loads.csv").size(), readFile(out / "two" / "loads.csv").size());
-  std::printf("mpi: %g steps, %g of %g bonds intact, F0 %g N, identical on 1, 2 and 3 ranks\n", jsonNumber(s1, "steps"),
-              jsonNumber(s1, "bonds_intact"), jsonNumber(s1, "bonds_initial"), jsonNumber(s1, "F0_N"));
+  std::printf("mpi: %g steps, %g of %g bonds intact, F0 %g N, identical on 1, 2 and 3 ranks and fused on 2\n",
+              jsonNumber(s1, "steps"), jsonNumber(s1, "bonds_intact"), jsonNumber(s1, "bonds_initial"),
+              jsonNumber(s1, "F0_N"));
   fs::remove_all(out);
 }
 
