@@ -43,9 +43,9 @@ std::string csvQuoted(const std::string &text) {
 /// own state, and no bond forces go through memory.
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
                                bool fused) {
-  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
-  const double own = 3 * 24 + 3 * 8 + 4;            // own x v w r m I id
-  const double rows = bondSlots * (4 + 1);          // partner, intact of every slot
+  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24;                                // x v w f t m I flags; x v w
+  const double own = 3 * 24 + 3 * 8 + 4;                                           // own x v w r m I id
+  const double rows = bondSlots * (4 + 1);                                         // partner, intact of every slot
   const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + 56 + 56) // rest length, state r+w
                              : own + rows +
                                    0.5 * intactBondsPerParticle *
@@ -54,8 +54,8 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                                         + 2 * 48); // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
-  const double contacts = 4 + candidates * 4 + unbonded * 2 * 24 // count; partner; history r+w
-                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48) // the rows' force and torque
+  const double contacts = 4 + candidates * 4 + unbonded * 2 * 24                // count; partner; history r+w
+                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)  // the rows' force and torque
                           + 2 * 24;                                             // f t
   const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 24; // state, xRef; f t v w; wall history
   return drift + bonds + contacts + closing;
@@ -202,9 +202,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n,
-                                                     sim.meanContactCandidates(), o.batch,
-                                                     sim.kernelItems() == KernelItems::Fused);
+      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
+                                                     o.batch, sim.kernelItems() == KernelItems::Fused);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -48,7 +48,8 @@ int main(int argc, char **argv) {
   benchCmd->add_option("--threads", bench.threads, "host threads (OpenMP backend)");
   benchCmd->add_option("-o,--output", bench.outDir, "folder of bench.csv (rows are appended)")->capture_default_str();
   benchCmd
-      ->add_option("--items", bench.items, "work items of the bond and contact kernels: auto, particle, slot or fused (results identical)")
+      ->add_option("--items", bench.items,
+                   "work items of the bond and contact kernels: auto, particle, slot or fused (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "particle", "slot", "fused"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
