@@ -146,7 +146,8 @@ inline void computeBondForces(const ParticleState &ps, const BondState &bs, cons
   const BondSlotKernel slot{ps, bs, law, dt};
   if (items == KernelItems::Slot) {
     Kokkos::parallel_for(
-        "icedem::bonds", Kokkos::RangePolicy<ExecSpace, Kokkos::IndexType<long long>>(0, (long long)n * cap),
+        "icedem::bonds",
+        Kokkos::RangePolicy<ExecSpace, LightWeight, Kokkos::IndexType<long long>>(0, (long long)n * cap),
         KOKKOS_LAMBDA(const long long k) {
           const int i = int(k % n), s = int(k / n);
           if (slot.ps.flags(i) != kFrozen) // a finished batch case: its bonds stay as they ended

@@ -164,8 +164,10 @@ void permuteState(State &st, int n, const IntView &order, const IntView &inverse
                                            Fd::components);
         for (int s = 0; s < slots; ++s) {
           const Slot k{member, column, order, inverse, s};
-          Kokkos::parallel_for("icedem::sort_permute", Kokkos::RangePolicy<ExecSpace, typename Slot::Gather>(0, n), k);
-          Kokkos::parallel_for("icedem::sort_permute", Kokkos::RangePolicy<ExecSpace, typename Slot::Put>(0, n), k);
+          Kokkos::parallel_for("icedem::sort_permute",
+                               Kokkos::RangePolicy<ExecSpace, LightWeight, typename Slot::Gather>(0, n), k);
+          Kokkos::parallel_for("icedem::sort_permute",
+                               Kokkos::RangePolicy<ExecSpace, LightWeight, typename Slot::Put>(0, n), k);
         }
         return;
       }

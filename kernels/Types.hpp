@@ -10,7 +10,13 @@ namespace icedem {
 
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
-using RangePolicy = Kokkos::RangePolicy<ExecSpace>;
+/// \brief Every kernel is launched as light weight: on CUDA its functor (at most a few kB) goes to
+/// the device as the kernel's argument. Kokkos' default puts a functor of more than 512 bytes in
+/// constant memory, and before each such launch the host waits until the previous one has
+/// finished with that buffer: most of the step's kernels (their Views and laws pass 512 bytes)
+/// would then each wait for the one before. The launch changes no arithmetic.
+using LightWeight = Kokkos::Experimental::WorkItemProperty::HintLightWeight_t;
+using RangePolicy = Kokkos::RangePolicy<ExecSpace, LightWeight>;
 
 /// \brief How the bond and contact kernels spread their work over threads. Every choice gives the
 /// same result bit for bit (each bond's evaluations take the same operands in the same order, and
@@ -22,16 +28,15 @@ enum class KernelItems {
   Fused,    ///< one kernel of bonds and contacts, one item per particle, each bond from both ends
 };
 
-/// \brief Below this many owned particles a GPU (LayoutLeft rows) takes KernelItems::Slot. On an
-/// H200 the bond kernel took 9.7 us instead of 21.9 us at 1e4 particles with slot items, the
-/// same at 1e5, and 1.26x and 1.31x as long at 1e6 and 4e6, where each slot reads its
-/// particle's operands again from memory.
-constexpr long long kSlotItemsBelow = 200000;
-
-/// \brief The bond kernel's items under KernelItems::Auto for n owned particles on this backend.
-inline KernelItems kernelItemsFor(long long n) {
+/// \brief The kernels' items under KernelItems::Auto on this backend. A GPU (LayoutLeft rows)
+/// takes the fused kernel: each bond evaluated from both ends costs it less than the force rows'
+/// traffic and one launch (an H200, FP64: 1.08-1.17x the throughput of bond slot items at 1e4
+/// particles, 1.26x at 1e5, 1.12x at 1e6 and 4e6 against one item per particle, 22% less state).
+/// A CPU, where the bond arithmetic dominates, takes one item per particle, each bond once (the
+/// fused kernel ran at 0.65-0.75x there).
+inline KernelItems kernelItemsFor(long long) {
   constexpr bool gpuRows = std::is_same_v<Kokkos::View<int **, MemSpace>::array_layout, Kokkos::LayoutLeft>;
-  return gpuRows && n < kSlotItemsBelow ? KernelItems::Slot : KernelItems::Particle;
+  return gpuRows ? KernelItems::Fused : KernelItems::Particle;
 }
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).

@@ -16,9 +16,10 @@ namespace fs = std::filesystem;
 TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   const fs::path out = fs::temp_directory_path() / ("icedem_bench_" + std::to_string(getpid()));
   fs::remove_all(out);
-  const std::string cmd = icedemBinary() + " bench " + sourceDir() +
-                          "/cases/hsva/cone_v380.toml --particles 3000 --steps 10 --warmup 10 --threads 1 -o " +
-                          out.string() + " > /dev/null 2>&1";
+  const std::string cmd =
+      icedemBinary() + " bench " + sourceDir() +
+      "/cases/hsva/cone_v380.toml --particles 3000 --steps 10 --warmup 10 --threads 1 --items particle -o " +
+      out.string() + " > /dev/null 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const auto rows = readCsv(out / "bench.csv");
   ASSERT_EQ(rows.size(), 2u); // the header and one size
@@ -36,7 +37,8 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   // same sizes, their scratch freed).
   EXPECT_NEAR(held, state, 0.02 * state);
   // A sort holds one field in both orders at a time, the largest being the contact history (12
-  // slots of 24 B on this sheet: 22% of the 1311 B state), and the inverse permutation (4 B);
+  // slots of 24 B on this sheet: 22% of the 1311 B state of an engine with force rows, which
+  // --items particle gives on every backend), and the inverse permutation (4 B);
   // the rebuild that follows writes the rows in place. A rebuild beside the old list (a second
   // set of contact rows: 388 B, 30%) would exceed the bound, and a sort that copied the whole
   // state would double it.
