@@ -103,8 +103,9 @@ void describeRun(RunConfig &r, Table &t) {
   t.boolean("kernel_timers", r.kernelTimers,
             "time every labelled kernel (a device fence after each; off: faster small runs on a GPU)");
   t.str("kernel_items", r.kernelItems, {"auto", "particle", "slot", "fused"},
-        "work items of the bond and contact kernels: the engine's choice by backend and size, one per particle, one "
-        "per bond slot, or one fused kernel of bonds and contacts (every choice gives the same result bit for bit)");
+        "work items of the bond and contact kernels: the engine's choice by backend (fused on a GPU, particle on a "
+        "CPU), one per particle, one per bond slot, or one fused kernel of bonds and contacts (every choice gives "
+        "the same result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "
