@@ -64,6 +64,41 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState
   return true;
 }
 
+/// \brief One particle's force and torque (device code): its bonds summed in slot order, either
+/// from its rows' forces (the bond kernel has run) or, Fused, evaluated from its own end
+/// (ownSideBondForces), then its touching candidates in slot order; written to f and t.
+template <class Law, bool Fused> struct ParticleForces {
+  ParticleState ps;
+  BondState bs;
+  ContactState cs;
+  BondLaw bondLaw;
+  ContactLaw law;
+  double dt;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    Vec3 fb, tb, f, t;
+    if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
+      store3(ps.f, i, f);
+      store3(ps.t, i, t);
+      return;
+    }
+    if constexpr (Fused)
+      ownSideBondForces(ps, bs, bondLaw, dt, i, fb, tb);
+    else
+      gatherBondForces(bs, i, fb, tb);
+    const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
+    for (int s = 0; s < count; ++s) {
+      Vec3 fc, tc;
+      if (slotContact<Law>(ps, bs, cs, law, dt, i, s, fc, tc)) {
+        f += fc;
+        t += tc;
+      }
+    }
+    store3(ps.f, i, fb + f);
+    store3(ps.t, i, tb + t);
+  }
+};
+
 /// \brief Contact forces of every owned particle (kernel "icedem::contacts"), one item per
 /// particle: its bond rows summed in slot order, then its touching candidates in slot order, into
 /// f and t. (Spreading a particle's candidates over a vector of 8 lanes, their forces added in
@@ -72,27 +107,8 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState
 template <class Law>
 void computeContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                           const ContactLaw &law, double dt) {
-  const int cap = cs.capacity, n = ps.nOwned;
-  Kokkos::parallel_for(
-      "icedem::contacts", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        Vec3 fb, tb, f, t;
-        if (ps.flags(i) == kFrozen) { // a finished batch case: no forces
-          store3(ps.f, i, f);
-          store3(ps.t, i, t);
-          return;
-        }
-        gatherBondForces(bs, i, fb, tb);
-        const int count = cs.count(i) < cap ? cs.count(i) : cap;
-        for (int s = 0; s < count; ++s) {
-          Vec3 fc, tc;
-          if (slotContact<Law>(ps, bs, cs, law, dt, i, s, fc, tc)) {
-            f += fc;
-            t += tc;
-          }
-        }
-        store3(ps.f, i, fb + f);
-        store3(ps.t, i, tb + t);
-      });
+  Kokkos::parallel_for("icedem::contacts", RangePolicy(0, ps.nOwned),
+                       ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt});
 }
 
 /// \brief Bond and contact forces of every owned particle in one kernel (KernelItems::Fused,
@@ -103,27 +119,8 @@ void computeContactForces(Law, const ParticleState &ps, const BondState &bs, con
 template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                  const BondLaw &bondLaw, const ContactLaw &law, double dt) {
-  const int cap = cs.capacity, n = ps.nOwned;
-  Kokkos::parallel_for(
-      "icedem::bonds_contacts", RangePolicy(0, n), KOKKOS_LAMBDA(const int i) {
-        Vec3 fb, tb, f, t;
-        if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
-          store3(ps.f, i, f);
-          store3(ps.t, i, t);
-          return;
-        }
-        ownSideBondForces(ps, bs, bondLaw, dt, i, fb, tb);
-        const int count = cs.count(i) < cap ? cs.count(i) : cap;
-        for (int s = 0; s < count; ++s) {
-          Vec3 fc, tc;
-          if (slotContact<Law>(ps, bs, cs, law, dt, i, s, fc, tc)) {
-            f += fc;
-            t += tc;
-          }
-        }
-        store3(ps.f, i, fb + f);
-        store3(ps.t, i, tb + t);
-      });
+  Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned),
+                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt});
 }
 
 } // namespace icedem
