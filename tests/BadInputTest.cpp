@@ -1,6 +1,7 @@
 // Each class of bad input: exit status 2, a message naming key, value, what is allowed and the
 // position, and nothing written.
 #include "CliRun.hpp"
+#include "kernels/Types.hpp"
 
 #include <gtest/gtest.h>
 
@@ -234,4 +235,19 @@ TEST(BadInput, WallNamesAreUnique) {
   const std::string wall =
       "[[wall]]\nname = \"side\"\ntype = \"plane\"\npoint = [0.0, 0.0, -1.0]\naxis = [0.0, 0.0, 1.0]\n";
   expectRejected(writeCase("twowalls.toml", std::string(kValid) + wall + wall).string(), {"wall name 'side' is taken"});
+}
+
+// A sheet of about 1.65e9 particles (1300 m x 1300 m of 32 mm spheres), below the 2e9 that
+// 32-bit ids allow, needs terabytes: refused before anything is built, naming the bytes a
+// particle that the engine of this backend holds (1300 B for the fused engine a GPU takes under
+// "auto", 1600 B with force rows) and what is free.
+TEST(BadInput, RunLargerThanTheMemoryIsRefused) {
+  const auto p = writeCase("huge.toml", std::string(kValid));
+  const bool gpu = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, icedem::MemSpace>::accessible;
+  const std::string perParticle = gpu ? " x 1300 B)" : " x 1600 B)";
+  expectRejected(p.string() + " --set plate.length=1300 --set plate.width=1300",
+                 {"the run needs about", perParticle, "are free", "more ranks"});
+  // With the force rows asked for, each particle counts 1600 B on every backend.
+  expectRejected(p.string() + " --set plate.length=1300 --set plate.width=1300 --set run.kernel_items=particle",
+                 {" x 1600 B)", "are free"});
 }

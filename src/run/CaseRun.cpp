@@ -49,14 +49,17 @@ void checkMemory(const std::vector<std::unique_ptr<CaseRun>> &cases, const Comm 
   const double share = n / comm.size();
   // The device's memory is the host's on host backends (OpenMP, Serial): one budget for both.
   const bool separateDevice = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
-  const double needDevice = share * (kDeviceBytesPerParticle + (separateDevice ? 0.0 : kHostBytesPerParticle));
+  // The engine takes the first case's kernel items (a batch shares its run settings).
+  const std::string &items = cases.front()->config.run.kernelItems;
+  const bool fused = items == "fused" || (items == "auto" && kernelItemsFor((long long)share) == KernelItems::Fused);
+  const double perParticle = fused ? kFusedDeviceBytesPerParticle : kDeviceBytesPerParticle;
+  const double needDevice = share * (perParticle + (separateDevice ? 0.0 : kHostBytesPerParticle));
   const double needHost = share * kHostBytesPerParticle;
   const long long freeDevice = Simulation::deviceBytesFree(), freeHost = Simulation::hostBytesFree();
   if (freeDevice >= 0 && needDevice > double(freeDevice))
     throw ConfigError("the run needs about " + gb(needDevice) +
                       (separateDevice ? " of device memory (" : " of memory (") + std::to_string((long long)share) +
-                      " particles x " + std::to_string(int(kDeviceBytesPerParticle)) + " B) and " +
-                      gb(double(freeDevice)) +
+                      " particles x " + std::to_string(int(perParticle)) + " B) and " + gb(double(freeDevice)) +
                       " are free: a smaller sheet (plate.length, plate.width), larger particles (ice.diameter) "
                       "or more ranks");
   if (separateDevice && freeHost >= 0 && needHost > double(freeHost))

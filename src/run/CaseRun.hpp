@@ -85,8 +85,10 @@ std::string physicsKey(const SimParams &p);
 /// during a sort one particle field or one slot twice: 1363 B measured by `icedem bench` on its
 /// hexagonal sheet of 1e6 particles), with room for contact rows that grow in rubble (four more
 /// slots: 128 B), and of host memory while the scene is built (the scene's particle and bond
-/// records, the host copies).
-constexpr double kDeviceBytesPerParticle = 1600.0, kHostBytesPerParticle = 400.0;
+/// records, the host copies). The fused engine (a GPU's under run.kernel_items = "auto") holds no
+/// force and torque rows: 1023 B, 1075 B during a sort (an H200 at 1e6 and 4e6 particles), with
+/// the same room 1300 B.
+constexpr double kDeviceBytesPerParticle = 1600.0, kFusedDeviceBytesPerParticle = 1300.0, kHostBytesPerParticle = 400.0;
 
 /// A run too large for the memory is bad input: refused (ConfigError) before anything is built,
 /// naming what it needs and what is free (the device's memory on a GPU, the host's on CPUs;
