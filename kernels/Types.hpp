@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <math.h>
 #include <cstdint>
+#include <string>
 
 namespace icedem {
 
@@ -31,12 +32,26 @@ enum class KernelItems {
 /// \brief The kernels' items under KernelItems::Auto on this backend. A GPU (LayoutLeft rows)
 /// takes the fused kernel: each bond evaluated from both ends costs it less than the force rows'
 /// traffic and one launch (an H200, FP64: 1.08-1.17x the throughput of bond slot items at 1e4
-/// particles, 1.26x at 1e5, 1.12x at 1e6 and 4e6 against one item per particle, 22% less state).
+/// particles, 1.24-1.27x at 1e5, 1.12x at 1e6 and 4e6 against one item per particle, 22% less state).
 /// A CPU, where the bond arithmetic dominates, takes one item per particle, each bond once (the
 /// fused kernel ran at 0.65-0.75x there).
-inline KernelItems kernelItemsFor(long long) {
+inline KernelItems kernelItemsFor() {
   constexpr bool gpuRows = std::is_same_v<Kokkos::View<int **, MemSpace>::array_layout, Kokkos::LayoutLeft>;
   return gpuRows ? KernelItems::Fused : KernelItems::Particle;
+}
+
+/// \brief The items an engine takes when asked for `items` (Auto: this backend's choice).
+inline KernelItems resolveKernelItems(KernelItems items) {
+  return items == KernelItems::Auto ? kernelItemsFor() : items;
+}
+
+/// \brief The items named "auto", "particle", "slot" or "fused" (as run.kernel_items and
+/// `icedem bench --items` spell them; the case file and the command line check the name).
+inline KernelItems kernelItemsNamed(const std::string &name) {
+  return name == "particle" ? KernelItems::Particle
+         : name == "slot"   ? KernelItems::Slot
+         : name == "fused"  ? KernelItems::Fused
+                            : KernelItems::Auto;
 }
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).

@@ -146,10 +146,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       }
       for (auto &c : cases)
         attachStructure(*c, params.dt);
-      params.kernelItems = o.items == "slot"       ? KernelItems::Slot
-                           : o.items == "particle" ? KernelItems::Particle
-                           : o.items == "fused"    ? KernelItems::Fused
-                                                   : KernelItems::Auto;
+      params.kernelItems = kernelItemsNamed(o.items);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
       sim.timers().enabled = false;

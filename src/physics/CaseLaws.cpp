@@ -60,10 +60,7 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
     dMax = std::max(dMax, 2.0 * q.radius);
   p.skin = c.run.skinRatio * dMax;
   p.sortInterval = c.run.sortInterval;
-  p.kernelItems = c.run.kernelItems == "particle" ? KernelItems::Particle
-                  : c.run.kernelItems == "slot"   ? KernelItems::Slot
-                  : c.run.kernelItems == "fused"  ? KernelItems::Fused
-                                                  : KernelItems::Auto;
+  p.kernelItems = kernelItemsNamed(c.run.kernelItems);
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

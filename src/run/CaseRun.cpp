@@ -50,8 +50,7 @@ void checkMemory(const std::vector<std::unique_ptr<CaseRun>> &cases, const Comm 
   // The device's memory is the host's on host backends (OpenMP, Serial): one budget for both.
   const bool separateDevice = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
   // The engine takes the first case's kernel items (a batch shares its run settings).
-  const std::string &items = cases.front()->config.run.kernelItems;
-  const bool fused = items == "fused" || (items == "auto" && kernelItemsFor((long long)share) == KernelItems::Fused);
+  const bool fused = resolveKernelItems(kernelItemsNamed(cases.front()->config.run.kernelItems)) == KernelItems::Fused;
   const double perParticle = fused ? kFusedDeviceBytesPerParticle : kDeviceBytesPerParticle;
   const double needDevice = share * (perParticle + (separateDevice ? 0.0 : kHostBytesPerParticle));
   const double needHost = share * kHostBytesPerParticle;

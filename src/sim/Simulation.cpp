@@ -90,7 +90,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
 
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
-  items_ = params_.kernelItems == KernelItems::Auto ? kernelItemsFor(n / comm_->size()) : params_.kernelItems;
+  items_ = resolveKernelItems(params_.kernelItems);
   bonds_.forceRows = items_ != KernelItems::Fused;
   if (distributed()) {
     distributeScene(scene, rowCount);

@@ -140,8 +140,8 @@ public:
   /// Mean number of contact candidates per particle (the current Verlet list).
   double meanContactCandidates() const;
   int bondCapacity() const { return bonds_.capacity; }
-  /// The work items the bond and contact kernels take (KernelItems::Auto resolved when the engine
-  /// is made, from the particles a rank holds then; fixed for the engine's life).
+  /// The work items the bond and contact kernels take (KernelItems::Auto resolved by backend when
+  /// the engine is made; fixed for the engine's life).
   KernelItems kernelItems() const { return items_; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
   static long long deviceBytesInUse();
