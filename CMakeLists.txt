@@ -11,6 +11,10 @@ endif()
 option(ICEDEM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ICEDEM_ENABLE_MPI "MPI domain decomposition (icedem run under mpirun: one slab per rank)" OFF)
 option(ICEDEM_WERROR "Treat the warnings of icedem's own code as errors (CI)" OFF)
+option(ICEDEM_STATE_FP32 "Store the incremental bond and contact state (shear, bending, twist, tangential histories) in FP32; all arithmetic stays FP64" OFF)
+if(ICEDEM_STATE_FP32)
+  add_compile_definitions(ICEDEM_STATE_FP32=1)
+endif()
 # sqrt without the errno branch (the code never relies on errno from math functions).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 # Warnings for icedem's own targets (its sources and kernels; the dependencies' headers come in

@@ -54,7 +54,7 @@ KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateSlot(const ParticleState &ps, cons
 KOKKOS_FORCEINLINE_FUNCTION void storeSlotState(const BondState &bs, int i, int s, const BondIncrement &state) {
   store3(bs.shear, i, s, state.shear);
   store3(bs.bending, i, s, state.bending);
-  bs.twist(i, s) = state.twist;
+  bs.twist(i, s) = StateReal(state.twist);
 }
 
 /// \brief One bond slot's part of the bond kernel: evaluates the bond in slot s of particle i's

@@ -1,5 +1,6 @@
 #pragma once
-/// \brief Particle, bond and contact state as Kokkos Views (structure of arrays, SI, FP64).
+/// \brief Particle, bond and contact state as Kokkos Views (structure of arrays, SI, FP64; the
+/// incremental bond and contact state in StateReal, FP32 in a build with ICEDEM_STATE_FP32).
 ///
 /// Each state is declared by one field table (ICEDEM_PARTICLE_FIELDS, ICEDEM_BOND_FIELDS,
 /// ICEDEM_CONTACT_FIELDS): a line per View with its member name, its checkpoint dataset name,
@@ -70,18 +71,18 @@ enum class Slots { None, Bond, Contact, Wall };
   F(partner, "bond_partner", int **, Bond, -1, kRowState | kIndex) /* partner index, -1 for an empty slot */           \
   F(intact, "bond_intact", unsigned char **, Bond, 0, kRowState)   /* 1 while the bond holds */                        \
   F(restLength, "bond_rest_length", double **, Bond, 0, kRowState)                                                     \
-  F(shear, "bond_shear", double **[3], Bond, 0, kRowState)                                                             \
-  F(bending, "bond_bending", double **[3], Bond, 0, kRowState)                                                         \
-  F(twist, "bond_twist", double **, Bond, 0, kRowState)                                                                \
+  F(shear, "bond_shear", StateReal **[3], Bond, 0, kRowState)                                                          \
+  F(bending, "bond_bending", StateReal **[3], Bond, 0, kRowState)                                                      \
+  F(twist, "bond_twist", StateReal **, Bond, 0, kRowState)                                                             \
   F(force, "bond_force", double **[3], Bond, 0, kScratch)   /* this step's force of the bond on the row's particle */  \
   F(torque, "bond_torque", double **[3], Bond, 0, kScratch) /* and its torque on it */
 
 #define ICEDEM_CONTACT_FIELDS(F)                                                                                       \
   F(count, "contact_count", int *, None, 0, kRowState) /* candidates per particle */                                   \
   F(partner, "contact_partner", int **, Contact, 0, kSorted | kSaved | kIndex | kDerived) /* from partnerId */         \
-  F(partnerId, "contact_partner_id", int **, Contact, -1, kRowState) /* candidate global id (history key) */           \
-  F(history, "contact_history", double **[3], Contact, 0, kRowState) /* tangential spring displacement */              \
-  F(wallHistory, "wall_history", double **[3], Wall, 0, kRowState)   /* tangential history against each wall */
+  F(partnerId, "contact_partner_id", int **, Contact, -1, kRowState)    /* candidate global id (history key) */        \
+  F(history, "contact_history", StateReal **[3], Contact, 0, kRowState) /* tangential spring displacement */           \
+  F(wallHistory, "wall_history", StateReal **[3], Wall, 0, kRowState)   /* tangential history against each wall */
 
 #define ICEDEM_DECLARE_FIELD(member, name, type, slots, empty, roles) Kokkos::View<type, MemSpace> member;
 

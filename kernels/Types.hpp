@@ -19,6 +19,20 @@ using MemSpace = ExecSpace::memory_space;
 using LightWeight = Kokkos::Experimental::WorkItemProperty::HintLightWeight_t;
 using RangePolicy = Kokkos::RangePolicy<ExecSpace, LightWeight>;
 
+/// \brief The stored type of the incremental bond and contact state: the bonds' shear force,
+/// bending and twisting moments and the tangential contact histories. FP64 by default; FP32 with
+/// the build option ICEDEM_STATE_FP32 (-DICEDEM_STATE_FP32=ON), which saves 28 bytes a bond slot
+/// and 12 a contact slot and a wall. Every evaluation loads the stored value into
+/// FP64, computes in FP64 and rounds the new state once when it is stored, the same way in every
+/// kernel, so the runs stay deterministic and the kernels' items still agree bit for bit.
+#if defined(ICEDEM_STATE_FP32)
+using StateReal = float;
+#else
+using StateReal = double;
+#endif
+/// \brief "fp32" or "fp64": the incremental state's stored precision, for the bench and the summary.
+constexpr const char *kStatePrecision = sizeof(StateReal) == 4 ? "fp32" : "fp64";
+
 /// \brief How the bond and contact kernels spread their work over threads. Every choice gives the
 /// same result bit for bit (each bond's evaluations take the same operands in the same order, and
 /// each particle sums its forces in slot order); only the speed differs.
@@ -93,9 +107,10 @@ KOKKOS_INLINE_FUNCTION double norm(const Vec3 &a) { return sqrtd(dot(a, a)); }
 /// \brief Read/write a row of a `View<double*[3]>`-like view as a Vec3.
 template <class V> KOKKOS_FORCEINLINE_FUNCTION Vec3 load3(const V &v, int i) { return {v(i, 0), v(i, 1), v(i, 2)}; }
 template <class V> KOKKOS_FORCEINLINE_FUNCTION void store3(const V &v, int i, const Vec3 &a) {
-  v(i, 0) = a.x;
-  v(i, 1) = a.y;
-  v(i, 2) = a.z;
+  using T = typename V::non_const_value_type;
+  v(i, 0) = T(a.x);
+  v(i, 1) = T(a.y);
+  v(i, 2) = T(a.z);
 }
 template <class V> KOKKOS_INLINE_FUNCTION void add3(const V &v, int i, const Vec3 &a) {
   v(i, 0) += a.x;
@@ -104,12 +119,13 @@ template <class V> KOKKOS_INLINE_FUNCTION void add3(const V &v, int i, const Vec
 }
 /// \brief Same for rank-3 views `(i, slot, 3)`.
 template <class V> KOKKOS_FORCEINLINE_FUNCTION Vec3 load3(const V &v, int i, int s) {
-  return {v(i, s, 0), v(i, s, 1), v(i, s, 2)};
+  return {double(v(i, s, 0)), double(v(i, s, 1)), double(v(i, s, 2))};
 }
 template <class V> KOKKOS_FORCEINLINE_FUNCTION void store3(const V &v, int i, int s, const Vec3 &a) {
-  v(i, s, 0) = a.x;
-  v(i, s, 1) = a.y;
-  v(i, s, 2) = a.z;
+  using T = typename V::non_const_value_type;
+  v(i, s, 0) = T(a.x);
+  v(i, s, 1) = T(a.y);
+  v(i, s, 2) = T(a.z);
 }
 
 /// \brief Carries an incremental tangential quantity `a` along with a pair: removes its

@@ -43,9 +43,9 @@ template <class Fd> auto hostCopy(const States &s) {
 }
 
 /// Distinct values in every field: element (i, s, c) of field number f is f * 10^6 + its flat
-/// index + 1 (the flat index + 1 for bytes), an index field a particle index or -1, ids a
-/// permutation of 0 .. n-1. Then what a run keeps true: every contact slot live (count at
-/// least the capacity), its partner a particle and the partner id that particle's id.
+/// index + 1 (f * 10^4 + that + 0.25 for reals, exact in FP32; the flat index + 1 for bytes), an index field a particle
+/// index or -1, ids a permutation of 0 .. n-1. Then what a run keeps true: every contact slot live (count at least the
+/// capacity), its partner a particle and the partner id that particle's id.
 States filled() {
   States s = allocated();
   int number = 0;
@@ -63,8 +63,8 @@ States filled() {
             Fd::at(h, i, sl, c) = (i + sl) % 4 == 3 ? -1 : T((3 * i + sl + 1 + number) % kN);
           else if constexpr (sizeof(T) == 1)
             Fd::at(h, i, sl, c) = T(flat + 1);
-          else if constexpr (std::is_floating_point_v<T>)
-            Fd::at(h, i, sl, c) = T(number * 1000000LL + flat + 1) + T(0.25);
+          else if constexpr (std::is_floating_point_v<T>) // exact in FP32 too (below 2^24)
+            Fd::at(h, i, sl, c) = T(number * 10000LL + flat + 1) + T(0.25);
           else
             Fd::at(h, i, sl, c) = T(number * 1000000LL + flat + 1);
         }

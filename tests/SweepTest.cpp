@@ -1,5 +1,6 @@
 // `icedem sweep`: the variants it makes, the batches it runs them in, its table, and that a
 // variant run in the sweep's batch gives the loads it gives alone.
+#include "../kernels/Types.hpp"
 #include "../src/config/CaseConfig.hpp"
 #include "../src/io/Json.hpp"
 #include "../src/io/TextFile.hpp"
@@ -8,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 using namespace icedem;
@@ -131,8 +133,18 @@ TEST(Sweep, ConeAnglesRunAsOneBatchWithTheLoadsEachGivesAlone) {
   ASSERT_TRUE(icedem::test::runQuiet(smallHsva() + " --set structure.upward_angle=70", alone));
   const std::string a = icedem::test::readFile(alone / "summary.json");
   const std::string b = icedem::test::readFile(out / rows[2][column(h, "folder")] / "summary.json");
-  for (const char *key : {"F0_N", "Fb_N", "mean_N", "Fx_step_max_N", "bonds_intact"})
-    EXPECT_DOUBLE_EQ(icedem::test::jsonNumber(a, key), icedem::test::jsonNumber(b, key)) << key;
+  // The batch and the lone run differ by round-off only: in FP64 the y components of the load
+  // (1e-10 N against 1e3 N along x, opposite signs) and never the x statistics' printed digits.
+  // With the incremental state stored in FP32 such a round-off difference can move a stored value
+  // by one FP32 step (6e-8 relative): measured 1.3e-8 relative in F0, well within 1e-6.
+  const bool fp32 = sizeof(icedem::StateReal) == 4;
+  for (const char *key : {"F0_N", "Fb_N", "mean_N", "Fx_step_max_N", "bonds_intact"}) {
+    const double x = icedem::test::jsonNumber(a, key), y = icedem::test::jsonNumber(b, key);
+    if (fp32)
+      EXPECT_NEAR(y, x, 1e-6 * std::abs(x)) << key;
+    else
+      EXPECT_DOUBLE_EQ(x, y) << key;
+  }
 }
 
 // Two bond strengths differ in a law: two batches, each in its own folder. The same command

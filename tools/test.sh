@@ -2,7 +2,10 @@
 # Builds icedem (OpenMP, build/) when needed and runs the whole test suite through ctest; then
 # builds the MPI variant (build-mpi/, Open MPI from tools/setup.sh --mpi: the icedem binary and the
 # decomposition tests alone) and runs those (Mpi.*: 1, 2 and 3 ranks, oversubscribed on a small machine).
-# Extra arguments go to ctest (for example -R Restitution); ICEDEM_TEST_MPI=0 skips the MPI part.
+# Then the variant that stores the incremental bond and contact state in FP32 (build-fp32/,
+# -DICEDEM_STATE_FP32=ON) runs the same suite: that option is kept only while every test passes on it.
+# Extra arguments go to ctest (for example -R Restitution); ICEDEM_TEST_MPI=0 skips the MPI part,
+# ICEDEM_TEST_FP32=0 the FP32 one.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$repo/tools/build.sh" -DICEDEM_WERROR=ON
@@ -17,4 +20,8 @@ if [ "${ICEDEM_TEST_MPI:-1}" != 0 ]; then
   # Open MPI refuses to start as root unless told; the tests pass --allow-run-as-root too.
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   (cd "$repo/build-mpi" && ctest --output-on-failure --timeout 900 -R '^Mpi\.' "$@")
+fi
+if [ "${ICEDEM_TEST_FP32:-1}" != 0 ]; then
+  "$repo/tools/build.sh" --fp32 -DICEDEM_WERROR=ON
+  (cd "$repo/build-fp32" && ctest --output-on-failure --timeout 900 -j "$(nproc)" "$@")
 fi

@@ -34,30 +34,33 @@ std::string csvQuoted(const std::string &text) {
   return out + "\"";
 }
 
-/// Bytes that one step must move per particle, counted kernel by kernel (FP64 state, each array
-/// element read or written once; partner reads assumed to hit the cache, which a sorted sheet
-/// mostly does): a lower bound of the traffic, so the bandwidth it gives is an effective one.
-/// Each bond is evaluated once (from its lower-id particle: half the intact rows) and writes its
-/// state and its force and torque into both rows; the contact kernel sums the rows. Fused
-/// (KernelItems::Fused): every intact row is evaluated from its own particle and writes only its
-/// own state, and no bond forces go through memory.
+/// Bytes that one step must move per particle, counted kernel by kernel (FP64 particle state, the
+/// incremental bond and contact state in StateReal, each array element read or written once;
+/// partner reads assumed to hit the cache, which a sorted sheet mostly does): a lower bound of the
+/// traffic, so the bandwidth it gives is an effective one. Each bond is evaluated once (from its
+/// lower-id particle: half the intact rows) and writes its state and its force and torque into
+/// both rows; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row is
+/// evaluated from its own particle and writes only its own state, and no bond forces go through
+/// memory.
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
                                bool fused) {
-  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24;                                // x v w f t m I flags; x v w
-  const double own = 3 * 24 + 3 * 8 + 4;                                           // own x v w r m I id
-  const double rows = bondSlots * (4 + 1);                                         // partner, intact of every slot
-  const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + 56 + 56) // rest length, state r+w
+  constexpr double R = sizeof(StateReal);
+  const double bondState = 7 * R;                   // shear, bending, twist
+  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
+  const double own = 3 * 24 + 3 * 8 + 4;            // own x v w r m I id
+  const double rows = bondSlots * (4 + 1);          // partner, intact of every slot
+  const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + 2 * bondState) // rest length, state r+w
                              : own + rows +
                                    0.5 * intactBondsPerParticle *
-                                       (8 + 56     // rest length, state read
-                                        + 2 * 56   // state into both rows
-                                        + 2 * 48); // force and torque into both rows
+                                       (8 + bondState   // rest length, state read
+                                        + 2 * bondState // state into both rows
+                                        + 2 * 48);      // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
-  const double contacts = 4 + candidates * 4 + unbonded * 2 * 24                // count; partner; history r+w
-                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)  // the rows' force and torque
-                          + 2 * 24;                                             // f t
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 24; // state, xRef; f t v w; wall history
+  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R                // count; partner; history r+w
+                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)     // the rows' force and torque
+                          + 2 * 24;                                                // f t
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 3 * R; // state, xRef; f t v w; wall history
   return drift + bonds + contacts + closing;
 }
 
@@ -104,7 +107,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       if (fresh)
         out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
                "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
-               "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts\n";
+               "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts,state_"
+               "precision\n";
     }
     const std::string backend = Kokkos::DefaultExecutionSpace::name();
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
@@ -214,7 +218,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       out << csvQuoted(o.label) << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << ","
           << o.steps << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic
           << "," << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "," << heldB
-          << "," << peakB << "," << sorts << "\n";
+          << "," << peakB << "," << sorts << "," << kStatePrecision << "\n";
       out.flush();
     }
   }

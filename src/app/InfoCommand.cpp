@@ -22,6 +22,8 @@ int infoMain(int threads, const char *argv0) {
             << KOKKOS_VERSION % 100 << "\n"
             << "default execution space: " << backendName() << "\n"
             << "concurrency: " << backendThreads() << "\n"
+            << "incremental bond and contact state: " << kStatePrecision
+            << (sizeof(StateReal) == 4 ? " (ICEDEM_STATE_FP32)" : "") << "\n"
             << "MPI: " << (MpiSession::enabled() ? "on" : "off (build with tools/build.sh --mpi)") << ", "
             << Comm::world().size() << (Comm::world().size() == 1 ? " rank" : " ranks") << "\n";
   std::ostringstream cfg;

@@ -145,6 +145,7 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
       .add("title", c.config.title)
       .add("backend", backendName())
       .add("threads", backendThreads())
+      .add("state_precision", std::string(kStatePrecision))
       .add("ranks", comm.size())
       .add("particles", c.nParticles)
       .add("bonds_initial", (long long)c.scene.bonds.size())
