@@ -244,10 +244,13 @@ TEST(BadInput, WallNamesAreUnique) {
 TEST(BadInput, RunLargerThanTheMemoryIsRefused) {
   const auto p = writeCase("huge.toml", std::string(kValid));
   const bool gpu = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, icedem::MemSpace>::accessible;
-  const std::string perParticle = gpu ? " x 1300 B)" : " x 1600 B)";
+  // The incremental state in FP32 takes 372 B a particle less (6 bond slots x 7 reals, 16
+  // contact slots x 3 and a wall's 3, 4 B each).
+  const bool fp32 = sizeof(icedem::StateReal) == 4;
+  const std::string fused = fp32 ? " x 928 B)" : " x 1300 B)", rows = fp32 ? " x 1228 B)" : " x 1600 B)";
   expectRejected(p.string() + " --set plate.length=1300 --set plate.width=1300",
-                 {"the run needs about", perParticle, "are free", "more ranks"});
-  // With the force rows asked for, each particle counts 1600 B on every backend.
+                 {"the run needs about", gpu ? fused : rows, "are free", "more ranks"});
+  // With the force rows asked for, each particle counts 1600 B (FP32: 1228 B) on every backend.
   expectRejected(p.string() + " --set plate.length=1300 --set plate.width=1300 --set run.kernel_items=particle",
-                 {" x 1600 B)", "are free"});
+                 {rows, "are free"});
 }

@@ -1,5 +1,6 @@
 #pragma once
 /// \brief One case of a run and what every case of a batch must share.
+#include "../../kernels/Types.hpp"
 #include "../analysis/ThreePointBending.hpp"
 #include "../config/CaseConfig.hpp"
 #include "../io/LoadsFile.hpp"
@@ -87,8 +88,13 @@ std::string physicsKey(const SimParams &p);
 /// slots: 128 B), and of host memory while the scene is built (the scene's particle and bond
 /// records, the host copies). The fused engine (a GPU's under run.kernel_items = "auto") holds no
 /// force and torque rows: 1023 B, 1075 B during a sort (an H200 at 1e6 and 4e6 particles), with
-/// the same room 1300 B.
-constexpr double kDeviceBytesPerParticle = 1600.0, kFusedDeviceBytesPerParticle = 1300.0, kHostBytesPerParticle = 400.0;
+/// the same room 1300 B. The incremental state stored in FP32 (ICEDEM_STATE_FP32) takes 4 bytes
+/// less for each of its reals: 7 in each of the 6 bond slots, 3 in each of the 16 contact slots
+/// (the room's included) and 3 for the wall, 372 B a particle (699 B held by the fused engine,
+/// measured).
+constexpr double kStateRealSaving = (8.0 - double(sizeof(StateReal))) * (6 * 7 + 16 * 3 + 3);
+constexpr double kDeviceBytesPerParticle = 1600.0 - kStateRealSaving,
+                 kFusedDeviceBytesPerParticle = 1300.0 - kStateRealSaving, kHostBytesPerParticle = 400.0;
 
 /// A run too large for the memory is bad input: refused (ConfigError) before anything is built,
 /// naming what it needs and what is free (the device's memory on a GPU, the host's on CPUs;
