@@ -107,8 +107,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       if (fresh)
         out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
                "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
-               "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts,state_"
-               "precision\n";
+               "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts,"
+               "state_precision\n";
     }
     const std::string backend = Kokkos::DefaultExecutionSpace::name();
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
