@@ -56,12 +56,17 @@ open(dst, "w").write(text)
 PY
   members+=("$member")
 done
-"$icedem" run "${members[@]}" -o "$out/runs" "${extra[@]}"
+# a run stopped by --wall-limit (status 4) has written its members' summaries up to where it
+# stopped: print their spread all the same, then exit with the run's status
+rc=0
+"$icedem" run "${members[@]}" -o "$out/runs" "${extra[@]}" || rc=$?
 python3 - "$out/runs" <<'PY'
 import json, pathlib, sys
 rows = [json.loads(p.read_text()) for p in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json"))]
 keys = ["F0_N", "Fb_N", "Fc_N", "mean_N", "std_N", "frequency_Hz", "F0_N_z", "bonds_intact"]
-print(f"{len(rows)} members ({rows[0].get('backend', '?')})")
+times = [r["simulated_time_s"] for r in rows if "simulated_time_s" in r]
+reached = f", simulated {min(times):.4g}-{max(times):.4g} s" if times else ""
+print(f"{len(rows)} members ({rows[0].get('backend', '?')}{reached})")
 for key in keys:
     vals = [r[key] for r in rows if key in r]
     if vals:
@@ -69,3 +74,4 @@ for key in keys:
         spread = (max(vals) - min(vals)) / 2 / abs(mid) if mid else float("nan")
         print(f"{key:14s} min {min(vals):10.4g}  max {max(vals):10.4g}  half-spread {100 * spread:5.1f}% of the median")
 PY
+exit $rc
