@@ -56,4 +56,9 @@ if(ICEDEM_PYTHON3)
   add_test(NAME Shielding.WindowedFactorsOfASyntheticJacket
            COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/shielding_test.py ${PROJECT_SOURCE_DIR}/tools)
   set_tests_properties(Shielding.WindowedFactorsOfASyntheticJacket PROPERTIES TIMEOUT 120)
+  # tools/ensemble.sh: the members' offsets, the spread at the end and after a --wall-limit stop.
+  add_test(NAME Ensemble.MembersOffsetAndSpreadAfterAWallLimitStop
+           COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/ensemble_test.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:icedem>)
+  set_tests_properties(Ensemble.MembersOffsetAndSpreadAfterAWallLimitStop PROPERTIES TIMEOUT 300)
 endif()

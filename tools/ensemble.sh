@@ -4,23 +4,19 @@
 # chaotically, so the spread over the members is the tolerance any comparison of two runs (CPU
 # against GPU, one code version against another) can claim.
 #   tools/ensemble.sh CASE.toml [-k K] [--offset METRES] [-o DIR] [--icedem PATH] [icedem run options]
-# Default K = 3, offset 1e-6 m, DIR = runs/ensemble_<case>. Inside a GPU bundle it uses the
-# bundle's icedem. A stopped batch continues with `icedem run --restart DIR/runs`. Options after
+# Default K = 3, offset 1e-6 m, DIR = runs/ensemble_<case>. Without --icedem it uses the bundle's
+# icedem inside a GPU bundle, else it builds build/. A batch stopped by --wall-limit prints the
+# spread so far and exits 4; it continues with `icedem run --restart DIR/runs`. Options after
 # the case go to icedem run; a --set structure.position there would undo the offsets.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-if [ -x "$here/icedem.sh" ]; then
-  icedem=$here/icedem.sh
-else
-  "$here/build.sh" >&2
-  icedem=$here/../build/icedem
-fi
-[ $# -ge 1 ] || { sed -n 2,9p "${BASH_SOURCE[0]}"; exit 2; }
+[ $# -ge 1 ] || { sed -n 2,10p "${BASH_SOURCE[0]}"; exit 2; }
 case_file=$1
 shift
 k=3
 offset=1e-6
 out=
+icedem=
 extra=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -32,6 +28,14 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+if [ -z "$icedem" ]; then # no --icedem: the bundle's, or the project's build
+  if [ -x "$here/icedem.sh" ]; then
+    icedem=$here/icedem.sh
+  else
+    "$here/build.sh" >&2
+    icedem=$here/../build/icedem
+  fi
+fi
 [ -f "$case_file" ] || { echo "ensemble.sh: $case_file: no such case file" >&2; exit 2; }
 stem=$(basename "$case_file" .toml)
 out=${out:-runs/ensemble_$stem}
