@@ -1,11 +1,12 @@
 // `icedem bench`: its CSV row, and what the engine holds in memory while it steps, counted from
-// Kokkos' allocation events (src/sim/MemoryWatch.hpp).
+// Kokkos' allocation events (src/sim/MemoryWatch.hpp); the kernel timers of a run.
 #include "CliRun.hpp"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -44,5 +45,22 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   // state would double it.
   EXPECT_GT(peak, held);
   EXPECT_LT(peak - held, 0.27 * state);
+  fs::remove_all(out);
+}
+
+// run.kernel_timers: off, a run's summary times no kernel (not even the engine's set-up, its first
+// sort, list build and force evaluation); on, every labelled kernel of the steps, the drift too
+// (which only a step runs).
+TEST(KernelTimers, ASummaryTimesKernelsOnlyWhenAsked) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_timers_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  const std::string base = sourceDir() + "/cases/hsva/cone_short.toml --threads 1 --set run.end_time=0.0005 " +
+                           "--set run.snapshot_interval=0 --set run.kernel_timers=";
+  ASSERT_TRUE(runQuiet(base + "false", out / "off"));
+  ASSERT_TRUE(runQuiet(base + "true", out / "on"));
+  const std::string off = readFile(out / "off" / "summary.json"), on = readFile(out / "on" / "summary.json");
+  EXPECT_TRUE(std::regex_search(off, std::regex("\"kernel_seconds\": \\{\\s*\\}"))) << off;
+  for (const char *label : {"icedem::integrate_drift", "icedem::walls_water_kick"})
+    EXPECT_GT(jsonNumber(on, label), 0.0) << label;
   fs::remove_all(out);
 }

@@ -153,7 +153,6 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       params.kernelItems = kernelItemsNamed(o.items);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
-      sim.timers().enabled = false;
       auto step = [&] {
         sim.step();
         for (auto &c : cases)

@@ -33,10 +33,12 @@ struct HostParticles {
   }
 };
 
-/// \brief Wall-clock seconds per labelled kernel (device fenced).
+/// \brief Wall-clock seconds per labelled kernel (device fenced). Off until switched on, so the
+/// engine's set-up (its first sort, list build and force evaluation, and the first launch of
+/// each kernel) is never counted.
 class KernelTimers {
 public:
-  bool enabled = true;
+  bool enabled = false;
   template <class F> void time(const char *label, F &&f) {
     if (!enabled) {
       f();
