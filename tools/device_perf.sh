@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The GPU performance measurements of one node, from the bundle (tools/gpu_bundle.sh [--fp32]),
+# in one command that ends by a deadline: (1) `icedem bench --items fused` at 1e4, 1e5, 1e6 and
+# 4e6 particles with each engine of the bundle (FP64, and the FP32 state where the bundle has
+# it), into OUT/bench.csv; (2) Nsight Compute's kernel durations and its launch, occupancy,
+# scheduler and memory sections at 1e4 (FP64), into OUT/ncu_durations.txt and
+# OUT/ncu_sections.txt (skipped where ncu is missing); (3) the HSVA 0.38 m/s case for 7 s alone
+# with each engine, its summary into OUT/v380_ENGINE.json, for what is left of the deadline.
+#   tools/device_perf.sh BUNDLE OUT [DEADLINE_SECONDS]      (default deadline 560 s)
+# ICEDEM_PERF_SIZES sets the bench's sizes (default 1e4,1e5,1e6,4e6).
+set -uo pipefail
+if [ $# -lt 2 ]; then
+  sed -n '2,10p' "$0" >&2
+  exit 2
+fi
+bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
+mkdir -p "$out"
+log=$out/log.txt
+cd "$bundle" || exit 2
+./unpack.sh || exit 1
+export LD_LIBRARY_PATH=$bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} OMP_PROC_BIND=false HDF5_USE_FILE_LOCKING=FALSE
+engines=(icedem)
+[ -x icedem_fp32 ] && engines+=(icedem_fp32)
+card=$(nvidia-smi --query-gpu=name --format=csv,noheader 2>/dev/null | head -1)
+nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader >>"$log" 2>&1
+day=$(date -u +%F)
+left() { echo $((deadline - SECONDS)); }
+for e in "${engines[@]}"; do
+  precision=FP64
+  [ "$e" = icedem_fp32 ] && precision="FP32 state"
+  timeout 120 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 --items fused \
+    --label "$precision, ${card:-GPU}, CUDA, $day" -o "$out" >>"$log" 2>&1
+  echo "bench $e: status $? after $SECONDS s" >>"$log"
+done
+if command -v ncu >/dev/null 2>&1 && [ "$(left)" -gt 200 ]; then
+  # 600 launches (200 warm-up steps of 3 kernels) skipped: the steps of the warm-up after them
+  timeout 60 ncu --clock-control none --metrics gpu__time_duration.sum --launch-skip 600 --launch-count 36 \
+    ./icedem bench --particles 1e4 --warmup 200 --steps 10 -o /tmp/device_perf_ncu >"$out/ncu_durations.txt" 2>&1
+  timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
+    --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip 600 \
+    --launch-count 3 ./icedem bench --particles 1e4 --warmup 200 --steps 10 -o /tmp/device_perf_ncu \
+    >"$out/ncu_sections.txt" 2>&1
+  echo "ncu: after $SECONDS s" >>"$log"
+fi
+n=${#engines[@]}
+for e in "${engines[@]}"; do
+  limit=$(($(left) / n - 10))
+  n=$((n - 1))
+  if [ "$limit" -lt 30 ]; then
+    echo "HSVA 7 s with $e: no time left" >>"$log"
+    continue
+  fi
+  rm -rf "/tmp/device_perf_$e"
+  timeout $((limit + 20)) ./"$e" run cases/hsva/cone_v380.toml --set run.snapshot_interval=0 -q \
+    --wall-limit "$limit" -o "/tmp/device_perf_$e" >>"$log" 2>&1
+  echo "HSVA 7 s with $e: status $? after $SECONDS s (wall limit $limit s)" >>"$log"
+  cp "/tmp/device_perf_$e/summary.json" "$out/v380_$e.json" 2>/dev/null
+done
+echo "done after $SECONDS s" >>"$log"
