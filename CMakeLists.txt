@@ -15,6 +15,7 @@ option(ICEDEM_STATE_FP32 "Store the incremental bond and contact state (shear, b
 if(ICEDEM_STATE_FP32)
   add_compile_definitions(ICEDEM_STATE_FP32=1)
 endif()
+option(ICEDEM_NATIVE "CPU builds: compile for this machine's processor (-march=native), without fusing a*b+c into one rounding (-ffp-contract=off), so the results stay the portable build's bit for bit" OFF)
 # sqrt without the errno branch (the code never relies on errno from math functions).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 # Warnings for icedem's own targets (its sources and kernels; the dependencies' headers come in
@@ -38,6 +39,16 @@ if(Kokkos_ENABLE_CUDA)
   # nvcc's front end warns (#20012, a __host__ __device__ annotation on a defaulted function)
   # about Eigen's headers alone; the CI build fails on any other warning it prints.
   target_compile_options(icedem_warnings INTERFACE "SHELL:-Xcudafe --diag_suppress=20012")
+endif()
+
+if(ICEDEM_NATIVE)
+  if(ICEDEM_CUDA)
+    message(FATAL_ERROR "ICEDEM_NATIVE is for CPU builds (the host code of a CUDA build is not the step's)")
+  endif()
+  # The step's kernels only (the files that instantiate them): the host code around them, Eigen's
+  # structure dynamics among it, keeps the portable build's vector width and so its sums' order.
+  set_source_files_properties(src/sim/Simulation.cpp src/sim/Distributed.cpp src/sim/MemoryWatch.cpp
+                              PROPERTIES COMPILE_OPTIONS "-march=native;-ffp-contract=off")
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

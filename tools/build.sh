@@ -2,25 +2,28 @@
 # Configures and builds icedem: OpenMP into build/ (default) or, with --cuda, CUDA (sm_90) into
 # build-cuda/; --mpi adds the MPI domain decomposition (build-mpi/, or build-cuda-mpi/ with
 # --cuda); --fp32 stores the incremental bond and contact state in FP32 (-DICEDEM_STATE_FP32=ON,
-# the folder's name ends in -fp32). Runs tools/setup.sh first (cached), so a fresh clone needs
-# nothing else.
+# the folder's name ends in -fp32); --native compiles the CPU build for this machine's processor
+# (-DICEDEM_NATIVE=ON, build-native/; the same results bit for bit, tools/test.sh checks it). Runs
+# tools/setup.sh first (cached), so a fresh clone needs nothing else.
 # A Kokkos named by the environment variable Kokkos_ROOT is used instead of the project's own.
-#   tools/build.sh [--cuda] [--mpi] [--fp32] [extra cmake -D options]
+#   tools/build.sh [--cuda] [--mpi] [--fp32] [--native] [extra cmake -D options]
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${ICEDEM_CACHE:-$repo/.cache}
 flavour=openmp
 mpi=0
 fp32=0
+native=0
 extra=()
 for arg in "$@"; do
   case $arg in
   --cuda) flavour=cuda ;;
   --mpi) mpi=1 ;;
   --fp32) fp32=1 ;;
+  --native) native=1 ;;
   -D*) extra+=("$arg") ;;
   *)
-    echo "build.sh: unknown option '$arg' (allowed: --cuda, --mpi, --fp32, -D<cmake option>)" >&2
+    echo "build.sh: unknown option '$arg' (allowed: --cuda, --mpi, --fp32, --native, -D<cmake option>)" >&2
     exit 2
     ;;
   esac
@@ -50,6 +53,14 @@ fi
 if [ $fp32 -eq 1 ]; then
   builddir=$builddir-fp32
   extra+=(-DICEDEM_STATE_FP32=ON)
+fi
+if [ $native -eq 1 ]; then
+  if [ $flavour = cuda ]; then
+    echo "build.sh: --native is for the CPU build" >&2
+    exit 2
+  fi
+  builddir=$builddir-native
+  extra+=(-DICEDEM_NATIVE=ON)
 fi
 
 if [ ! -f "$builddir/CMakeCache.txt" ]; then

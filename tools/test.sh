@@ -4,8 +4,10 @@
 # decomposition tests alone) and runs those (Mpi.*: 1, 2 and 3 ranks, oversubscribed on a small machine).
 # Then the variant that stores the incremental bond and contact state in FP32 (build-fp32/,
 # -DICEDEM_STATE_FP32=ON) runs the same suite: that option is kept only while every test passes on it.
+# Last, the CPU build compiled for this machine's processor (build-native/, tools/build.sh --native)
+# must give the portable build's state and loads bit for bit (tests/native_same_bits.sh).
 # Extra arguments go to ctest (for example -R Restitution); ICEDEM_TEST_MPI=0 skips the MPI part,
-# ICEDEM_TEST_FP32=0 the FP32 one.
+# ICEDEM_TEST_FP32=0 the FP32 one, ICEDEM_TEST_NATIVE=0 the native one.
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 "$repo/tools/build.sh" -DICEDEM_WERROR=ON
@@ -24,4 +26,8 @@ fi
 if [ "${ICEDEM_TEST_FP32:-1}" != 0 ]; then
   "$repo/tools/build.sh" --fp32 -DICEDEM_WERROR=ON
   (cd "$repo/build-fp32" && ctest --output-on-failure --timeout 900 -j "$(nproc)" "$@")
+fi
+if [ "${ICEDEM_TEST_NATIVE:-1}" != 0 ]; then
+  "$repo/tools/build.sh" --native -DICEDEM_WERROR=ON -DICEDEM_BUILD_TESTS=OFF
+  "$repo/tests/native_same_bits.sh" "$repo/build/icedem" "$repo/build-native/icedem" "$repo"
 fi
