@@ -15,7 +15,7 @@ option(ICEDEM_STATE_FP32 "Store the incremental bond and contact state (shear, b
 if(ICEDEM_STATE_FP32)
   add_compile_definitions(ICEDEM_STATE_FP32=1)
 endif()
-option(ICEDEM_NATIVE "CPU builds: compile for this machine's processor (-march=native), without fusing a*b+c into one rounding (-ffp-contract=off), so the results stay the portable build's bit for bit" OFF)
+option(ICEDEM_NATIVE "CPU builds: compile the step's kernels for this machine's processor (-march=native), without fusing a*b+c into one rounding (-ffp-contract=off), so the results stay the portable build's bit for bit" OFF)
 # sqrt without the errno branch (the code never relies on errno from math functions).
 add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
 # Warnings for icedem's own targets (its sources and kernels; the dependencies' headers come in
