@@ -67,6 +67,8 @@ rc=0
 python3 - "$out/runs" <<'PY'
 import json, pathlib, sys
 rows = [json.loads(p.read_text()) for p in sorted(pathlib.Path(sys.argv[1]).glob("*/summary.json"))]
+if not rows:
+    sys.exit(0)  # the run wrote no summary (bad input, say): its own message and status stand
 keys = ["F0_N", "Fb_N", "Fc_N", "mean_N", "std_N", "frequency_Hz", "F0_N_z", "bonds_intact"]
 times = [r["simulated_time_s"] for r in rows if "simulated_time_s" in r]
 reached = f", simulated {min(times):.4g}-{max(times):.4g} s" if times else ""

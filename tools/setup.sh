@@ -40,7 +40,7 @@ if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
 
 # ---------------------------------------------------------------- Debian packages
 packages=(cmake g++ make pkg-config dpkg-dev libeigen3-dev libhdf5-dev hdf5-tools libgtest-dev
-  libtomlplusplus-dev libcli11-dev clang-format
+  libtomlplusplus-dev libcli11-dev clang-format xz-utils
   python3-numpy python3-matplotlib python3-h5py)
 if [ $want_mpi -eq 1 ]; then packages+=(libopenmpi-dev openmpi-bin); fi
 missing=()
