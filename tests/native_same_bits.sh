@@ -2,12 +2,11 @@
 # The CPU build compiled for this machine's processor (tools/build.sh --native) against the
 # portable build: the shrunk HSVA regression case of tests/HsvaTest.cpp (the cone breaking a
 # 0.6 m x 0.8 m sheet, 0.06 s, 19 054 steps, bonds breaking, one thread) must end in the same
-# state bit for bit (positions,
-# velocities, spins, forces, intact bonds: tools/compare_checkpoints.py at tolerance 0) and write
-# the same load records.
+# state bit for bit (positions, velocities, spins, forces, intact bonds:
+# tools/compare_checkpoints.py at tolerance 0) and write the same load records.
 #   tests/native_same_bits.sh PORTABLE_ICEDEM NATIVE_ICEDEM SOURCE_DIR
 set -euo pipefail
-[ $# -eq 3 ] || { sed -n 2,8p "$0" >&2; exit 2; }
+[ $# -eq 3 ] || { sed -n 2,7p "$0" >&2; exit 2; }
 portable=$1 native=$2 source=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
