@@ -13,6 +13,12 @@
 ///
 /// Each thread reads and writes only its own particle (walls and water are one-body forces), so
 /// the kick may update the velocity in the same pass without a race.
+///
+/// Two forms (ClosingItems): one parallel_reduce over the particles (closeStep), or a parallel_for
+/// that writes each particle's shares of the sums into its own row of a scratch array and a
+/// reduction of those rows (closeStepSplit). Kokkos gives a reduction over a runtime-sized array
+/// at most as many blocks as a block has threads on a GPU; the split form leaves the heavy
+/// per-particle pass free of that limit and of the reduction's shared memory.
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "models/ContactLaw.hpp"
@@ -58,6 +64,48 @@ struct ClosingSettings {
   bool kick = true; ///< false: forces only (the first force evaluation), velocities unchanged
 };
 
+/// \brief Where a particle's share of the closing kernel's sums goes: into the reduction's
+/// running value (Reduce) or into the particle's own row of a scratch array that a second pass
+/// sums (Rows). Each wall's entry is set once per particle, or left empty; the displacement once.
+struct ReduceSink {
+  long long *out;
+  unsigned last;
+  KOKKOS_INLINE_FUNCTION void wall(int k, long long fx, long long fy, long long fz) const {
+    out[3 * k + 0] += fx;
+    out[3 * k + 1] += fy;
+    out[3 * k + 2] += fz;
+  }
+  KOKKOS_INLINE_FUNCTION void noWall(int) const {}
+  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const {
+    if (d2 > out[last])
+      out[last] = d2;
+  }
+  KOKKOS_INLINE_FUNCTION void nothing(int) const {}
+};
+
+/// \brief The scratch rows of the split closing pass: a particle's fixed-point force on each wall
+/// (3 per wall), then the bits of its squared displacement; written by the particle only.
+using ClosingRows = Kokkos::View<long long **, MemSpace>;
+
+struct RowSink {
+  ClosingRows rows;
+  int i;
+  unsigned last;
+  KOKKOS_INLINE_FUNCTION void wall(int k, long long fx, long long fy, long long fz) const {
+    rows(i, 3 * k + 0) = fx;
+    rows(i, 3 * k + 1) = fy;
+    rows(i, 3 * k + 2) = fz;
+  }
+  KOKKOS_INLINE_FUNCTION void noWall(int k) const { wall(k, 0, 0, 0); }
+  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const { rows(i, last) = d2; }
+  /// A frozen particle: nothing on any wall, no displacement.
+  KOKKOS_INLINE_FUNCTION void nothing(int nWalls) const {
+    for (int k = 0; k < nWalls; ++k)
+      noWall(k);
+    rows(i, last) = 0;
+  }
+};
+
 template <class Law> struct ClosingKernel {
   /// 3 force sums per wall in fixed point, then the largest squared displacement as the bits of
   /// a non-negative double.
@@ -82,9 +130,14 @@ template <class Law> struct ClosingKernel {
   }
   KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return llround(f / kForceQuantum); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
+    particle(i, ReduceSink{out, value_count - 1});
+  }
+  template <class Sink> KOKKOS_INLINE_FUNCTION void particle(const int i, const Sink &sink) const {
     const int flag = ps.flags(i);
-    if (flag == kFrozen)
-      return; // no forces, no motion: nothing to add to the sums or to the displacement test
+    if (flag == kFrozen) {
+      sink.nothing(s.nWalls); // no forces, no motion: nothing on a wall, no displacement
+      return;
+    }
     const Vec3 x = load3(ps.x, i);
     Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
     Vec3 f = load3(ps.f, i), t = load3(ps.t, i);
@@ -99,11 +152,14 @@ template <class Law> struct ClosingKernel {
       Vec3 fw, tw;
       for (int k = 0; k < s.nWalls; ++k) {
         const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
-        if (id < wall.idBegin || id >= wall.idEnd)
+        if (id < wall.idBegin || id >= wall.idEnd) {
+          sink.noWall(k);
           continue;
+        }
         const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
         if (c.overlap <= 0.0) {
           store3(cs.wallHistory, i, k, Vec3{});
+          sink.noWall(k);
           continue;
         }
         // Operand a is the particle, b the wall (infinite mass, no spin).
@@ -113,9 +169,7 @@ template <class Law> struct ClosingKernel {
         store3(cs.wallHistory, i, k, cf.history);
         fw += cf.forceOnA;
         tw += cf.torqueOnA;
-        out[3 * k + 0] -= quantize(cf.forceOnA.x);
-        out[3 * k + 1] -= quantize(cf.forceOnA.y);
-        out[3 * k + 2] -= quantize(cf.forceOnA.z);
+        sink.wall(k, -quantize(cf.forceOnA.x), -quantize(cf.forceOnA.y), -quantize(cf.forceOnA.z));
       }
       f += fw;
       t += tw;
@@ -139,10 +193,42 @@ template <class Law> struct ClosingKernel {
       xNext = x + s.dt * s.driveVelocity;
     }
     const Vec3 d = xNext - load3(ps.xRef, i);
-    const long long d2 = doubleBits(dot(d, d));
+    sink.displacement(doubleBits(dot(d, d)));
+  }
+};
+
+/// \brief The first pass of the split closing kernel: the closing kernel's work per particle,
+/// its shares of the sums written to its own row.
+template <class Law> struct ClosingRowsKernel {
+  ClosingKernel<Law> k;
+  ClosingRows rows;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { k.particle(i, RowSink{rows, i, k.value_count - 1}); }
+};
+
+/// \brief The second pass: the rows summed (the wall forces) and their largest displacement, the
+/// same integers as the one-pass reduction gives.
+struct ClosingRowsSum {
+  using value_type = long long[];
+  unsigned value_count;
+  ClosingRows rows;
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
+    for (unsigned k = 0; k < value_count; ++k)
+      v[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    for (unsigned k = 0; k + 1 < value_count; ++k)
+      dst[k] += src[k];
     const unsigned last = value_count - 1;
-    if (d2 > out[last])
-      out[last] = d2;
+    if (src[last] > dst[last])
+      dst[last] = src[last];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
+    const unsigned last = value_count - 1;
+    for (unsigned c = 0; c < last; ++c)
+      out[c] += rows(i, c);
+    if (rows(i, last) > out[last])
+      out[last] = rows(i, last);
   }
 };
 
@@ -154,6 +240,18 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
                const ClosingSettings &settings, long long *packed) {
   ClosingKernel<Law> k{(unsigned)(3 * settings.nWalls + 1), ps, cs, walls, settings};
   Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
+}
+
+/// \brief The same in two passes (ClosingItems::Split): the per-particle work as a parallel_for
+/// that fills `rows` (at least nOwned x (3 nWalls + 1)), then a reduction of the rows alone.
+/// The sums are integers and the maximum is exact, so `packed` receives the same values.
+template <class Law>
+void closeStepSplit(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                    const ClosingSettings &settings, const ClosingRows &rows, long long *packed) {
+  const unsigned count = (unsigned)(3 * settings.nWalls + 1);
+  ClosingRowsKernel<Law> k{ClosingKernel<Law>{count, ps, cs, walls, settings}, rows};
+  Kokkos::parallel_for("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k);
+  Kokkos::parallel_reduce("icedem::closing_sums", RangePolicy(0, ps.nOwned), ClosingRowsSum{count, rows}, packed);
 }
 
 } // namespace icedem

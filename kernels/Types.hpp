@@ -68,6 +68,29 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
                             : KernelItems::Auto;
 }
 
+/// \brief How the closing kernel (walls, water, second half kick) gathers its sums: the wall
+/// forces in fixed point and the largest displacement. Both give the same integers, so the same
+/// result bit for bit; only the speed differs.
+enum class ClosingItems {
+  Auto,   ///< the engine's choice by backend (closingItemsFor); never passed to a kernel
+  Reduce, ///< one pass: the per-particle work inside a parallel_reduce
+  Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
+          ///< a reduction of the rows
+};
+
+/// \brief The closing kernel's passes under ClosingItems::Auto on this backend.
+inline ClosingItems closingItemsFor() { return ClosingItems::Reduce; }
+
+inline ClosingItems resolveClosingItems(ClosingItems items) {
+  return items == ClosingItems::Auto ? closingItemsFor() : items;
+}
+
+/// \brief The passes named "auto", "reduce" or "split" (as run.closing_kernel and `icedem bench
+/// --closing` spell them; the case file and the command line check the name).
+inline ClosingItems closingItemsNamed(const std::string &name) {
+  return name == "reduce" ? ClosingItems::Reduce : name == "split" ? ClosingItems::Split : ClosingItems::Auto;
+}
+
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;
 

@@ -131,3 +131,30 @@ TEST(Determinism, ThreadCountChangesNothing) {
             test::jsonNumber(test::readFile(out / "one" / "summary.json"), "bonds_initial"));
   fs::remove_all(out);
 }
+
+// The closing kernel as one reduction or as a per-particle pass and a reduction of its rows: the
+// wall forces are integer sums and the displacement test a maximum, so the HSVA cone breaking a
+// small sheet (bonds breaking, the cone's load at every step) ends the same bit for bit, its load
+// records and its state.
+TEST(Determinism, ClosingPassesChangeNothing) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_closing_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set "
+                                               "plate.width=0.8 --set structure.position=[0.906,0.4,0.0] --set "
+                                               "run.end_time=0.06 --set run.snapshot_interval=0";
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
+  const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
+  const auto b = readCheckpoint((out / "split" / "checkpoint.h5").string());
+  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  const std::string loads = test::readFile(out / "reduce" / "loads.csv");
+  EXPECT_EQ(loads, test::readFile(out / "split" / "loads.csv"));
+  // The comparison covers the cone's contacts and broken bonds.
+  EXPECT_GT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "Fx_step_max_N"), 1.0);
+  EXPECT_LT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_intact"),
+            test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_initial"));
+  fs::remove_all(out);
+}

@@ -5,9 +5,13 @@
 # it), into OUT/bench.csv; (2) Nsight Compute's kernel durations and its launch, occupancy,
 # scheduler and memory sections at 1e4 (FP64), into OUT/ncu_durations.txt and
 # OUT/ncu_sections.txt (skipped where ncu is missing); (3) the HSVA 0.38 m/s case for 7 s alone
-# with each engine, its summary into OUT/v380_ENGINE.json, for what is left of the deadline.
+# with each engine (the last closing passes listed), its summary into OUT/v380_ENGINE.json, for what
+# is left of the deadline.
 #   tools/device_perf.sh BUNDLE OUT [DEADLINE_SECONDS]      (default deadline 560 s)
-# ICEDEM_PERF_SIZES sets the bench's sizes (default 1e4,1e5,1e6,4e6).
+# ICEDEM_PERF_SIZES sets the bench's sizes (default 1e4,1e5,1e6,4e6); ICEDEM_PERF_CLOSING the
+# closing-kernel passes to compare (default "auto"; for example "reduce split"): the bench runs
+# each in turn, twice over (ICEDEM_PERF_ROUNDS), and ncu measures each, with the spread of the
+# multiprocessors' active cycles (the slowest, mean and fastest SM) beside the durations.
 set -uo pipefail
 if [ $# -lt 2 ]; then
   sed -n '2,10p' "$0" >&2
@@ -25,22 +29,35 @@ card=$(nvidia-smi --query-gpu=name --format=csv,noheader 2>/dev/null | head -1)
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader >>"$log" 2>&1
 day=$(date -u +%F)
 left() { echo $((deadline - SECONDS)); }
-for e in "${engines[@]}"; do
-  precision=FP64
-  [ "$e" = icedem_fp32 ] && precision="FP32 state"
-  timeout 120 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 --items fused \
-    --label "$precision, ${card:-GPU}, CUDA, $day" -o "$out" >>"$log" 2>&1
-  echo "bench $e: status $? after $SECONDS s" >>"$log"
+closings=(${ICEDEM_PERF_CLOSING:-auto})
+for round in $(seq "${ICEDEM_PERF_ROUNDS:-1}"); do
+  for e in "${engines[@]}"; do
+    precision=FP64
+    [ "$e" = icedem_fp32 ] && precision="FP32 state"
+    for c in "${closings[@]}"; do
+      timeout 150 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 \
+        --items fused --closing "$c" --label "$precision, closing $c, round $round, ${card:-GPU}, CUDA, $day" \
+        -o "$out" >>"$log" 2>&1
+      echo "bench $e closing $c round $round: status $? after $SECONDS s" >>"$log"
+    done
+  done
 done
 if command -v ncu >/dev/null 2>&1 && [ "$(left)" -gt 200 ]; then
-  # 600 launches (200 warm-up steps of 3 kernels) skipped: the steps of the warm-up after them
-  timeout 60 ncu --clock-control none --metrics gpu__time_duration.sum --launch-skip 600 --launch-count 36 \
-    ./icedem bench --particles 1e4 --warmup 200 --steps 10 -o /tmp/device_perf_ncu >"$out/ncu_durations.txt" 2>&1
-  timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
-    --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip 600 \
-    --launch-count 3 ./icedem bench --particles 1e4 --warmup 200 --steps 10 -o /tmp/device_perf_ncu \
-    >"$out/ncu_sections.txt" 2>&1
-  echo "ncu: after $SECONDS s" >>"$log"
+  for c in "${closings[@]}"; do
+    # The launches of the 200 warm-up steps skipped (3 kernels a step, 4 with the split closing
+    # pass; "auto" counted as 3): then 12 steps of the warm-up's end.
+    per=3
+    [ "$c" = split ] && per=4
+    timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
+      --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
+      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" -o /tmp/device_perf_ncu \
+      >"$out/ncu_durations_$c.txt" 2>&1
+    timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
+      --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
+      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" \
+      -o /tmp/device_perf_ncu >"$out/ncu_sections_$c.txt" 2>&1
+    echo "ncu closing $c: after $SECONDS s" >>"$log"
+  done
 fi
 n=${#engines[@]}
 for e in "${engines[@]}"; do
@@ -52,6 +69,7 @@ for e in "${engines[@]}"; do
   fi
   rm -rf "/tmp/device_perf_$e"
   timeout $((limit + 20)) ./"$e" run cases/hsva/cone_v380.toml --set run.snapshot_interval=0 -q \
+    --set run.closing_kernel="${closings[-1]}" \
     --wall-limit "$limit" -o "/tmp/device_perf_$e" >>"$log" 2>&1
   echo "HSVA 7 s with $e: status $? after $SECONDS s (wall limit $limit s)" >>"$log"
   cp "/tmp/device_perf_$e/summary.json" "$out/v380_$e.json" 2>/dev/null

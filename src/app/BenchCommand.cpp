@@ -43,7 +43,7 @@ std::string csvQuoted(const std::string &text) {
 /// evaluated from its own particle and writes only its own state, and no bond forces go through
 /// memory.
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
-                               bool fused) {
+                               bool fused, bool closingSplit) {
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R;                   // shear, bending, twist
   const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
@@ -57,10 +57,11 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                                         + 2 * 48);      // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
-  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R                // count; partner; history r+w
-                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)     // the rows' force and torque
-                          + 2 * 24;                                                // f t
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 3 * R; // state, xRef; f t v w; wall history
+  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R               // count; partner; history r+w
+                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)    // the rows' force and torque
+                          + 2 * 24;                                               // f t
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 3 * R // state, xRef; f t v w; wall history
+                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0);      // the split pass's rows w+r
   return drift + bonds + contacts + closing;
 }
 
@@ -151,6 +152,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       for (auto &c : cases)
         attachStructure(*c, params.dt);
       params.kernelItems = kernelItemsNamed(o.items);
+      params.closingItems = closingItemsNamed(o.closing);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
       auto step = [&] {
@@ -202,8 +204,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
-                                                     o.batch, sim.kernelItems() == KernelItems::Fused);
+      const double traffic =
+          trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch,
+                                  sim.kernelItems() == KernelItems::Fused, sim.closingItems() == ClosingItems::Split);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

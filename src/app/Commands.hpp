@@ -25,9 +25,10 @@ struct BenchOptions {
   std::string casePath = "cases/hsva/cone_v380.toml"; ///< the sheet's material, water and cone
   std::string sizes = "1e4,1e5,1e6";                  ///< total particles per measurement
   int steps = 2000, warmup = 500;
-  int batch = 1;              ///< sheets side by side in one engine (each of sizes / batch)
-  int threads = 0;            ///< 0: the backend's default
-  std::string items = "auto"; ///< work items of the bond and contact kernels: auto, particle, slot, fused
+  int batch = 1;                ///< sheets side by side in one engine (each of sizes / batch)
+  int threads = 0;              ///< 0: the backend's default
+  std::string items = "auto";   ///< work items of the bond and contact kernels: auto, particle, slot, fused
+  std::string closing = "auto"; ///< passes of the closing kernel: auto, reduce, split
   std::string outDir = "runs/bench";
   std::string label;             ///< free text for the CSV (machine, card, date)
   std::vector<std::string> sets; ///< key=value overrides of the case

@@ -52,6 +52,13 @@ int main(int argc, char **argv) {
                    "work items of the bond and contact kernels: auto, particle, slot or fused (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "particle", "slot", "fused"}));
+  benchCmd
+      ->add_option(
+          "--closing", bench.closing,
+          "passes of the closing kernel: auto, reduce (one reduction) or split (a pass, then a reduction of its "
+          "rows; results identical)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "reduce", "split"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

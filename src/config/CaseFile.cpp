@@ -106,6 +106,10 @@ void describeRun(RunConfig &r, Table &t) {
         "work items of the bond and contact kernels: the engine's choice by backend (fused on a GPU, particle on a "
         "CPU), one per particle, one per bond slot, or one fused kernel of bonds and contacts (every choice gives "
         "the same result bit for bit)");
+  t.str("closing_kernel", r.closingKernel, {"auto", "reduce", "split"},
+        "passes of the closing kernel (walls, water, second half kick): the engine's choice by backend, one "
+        "reduction, or a per-particle pass then a reduction of its rows (every choice gives the same result bit for "
+        "bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "

@@ -61,6 +61,7 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.skin = c.run.skinRatio * dMax;
   p.sortInterval = c.run.sortInterval;
   p.kernelItems = kernelItemsNamed(c.run.kernelItems);
+  p.closingItems = closingItemsNamed(c.run.closingKernel);
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

@@ -66,12 +66,13 @@ struct SimParams {
   bool water = false; ///< buoyancy and drag below the sea level
   WaterLaw waterLaw;
   Vec3 driveVelocity{};
-  double dt = 0.0;                             ///< time step [s]
-  double skin = 0.0;                           ///< Verlet skin [m]
-  int sortInterval = 100;                      ///< steps between sort-by-cell; 0 = never
-  int contactCapacity = 12;                    ///< first size of the candidate rows (grows on overflow)
-  int decompositionAxis = 1;                   ///< MPI runs: the axis cut into one slab per rank (0 x, 1 y)
-  KernelItems kernelItems = KernelItems::Auto; ///< work items of the bond and contact kernels (no effect on results)
+  double dt = 0.0;                                ///< time step [s]
+  double skin = 0.0;                              ///< Verlet skin [m]
+  int sortInterval = 100;                         ///< steps between sort-by-cell; 0 = never
+  int contactCapacity = 12;                       ///< first size of the candidate rows (grows on overflow)
+  int decompositionAxis = 1;                      ///< MPI runs: the axis cut into one slab per rank (0 x, 1 y)
+  KernelItems kernelItems = KernelItems::Auto;    ///< work items of the bond and contact kernels (no effect on results)
+  ClosingItems closingItems = ClosingItems::Auto; ///< passes of the closing kernel (no effect on results)
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

@@ -91,6 +91,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
   items_ = resolveKernelItems(params_.kernelItems);
+  closing_ = resolveClosingItems(params_.closingItems);
   bonds_.forceRows = items_ != KernelItems::Fused;
   if (distributed()) {
     distributeScene(scene, rowCount);
@@ -261,9 +262,20 @@ void Simulation::computeForces(double atTime, bool kick) {
   s.nWalls = nWalls_;
   s.kick = kick;
   long long packed[3 * kMaxWalls + 1];
-  timers_.time("icedem::walls_water_kick", [&] {
-    withContactLaw(params_.contactModel, [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, packed); });
-  });
+  if (closing_ == ClosingItems::Split) {
+    const int columns = 3 * nWalls_ + 1, owned = particles_.nOwned;
+    if (int(closingRows_.extent(0)) < owned || int(closingRows_.extent(1)) != columns)
+      closingRows_ = ClosingRows(Kokkos::view_alloc("closing_rows", Kokkos::WithoutInitializing), owned + owned / 8 + 1,
+                                 columns); // room for migrations between ranks
+    timers_.time("icedem::walls_water_kick", [&] {
+      withContactLaw(params_.contactModel,
+                     [&](auto law) { closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, packed); });
+    });
+  } else {
+    timers_.time("icedem::walls_water_kick", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, packed); });
+    });
+  }
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
   for (int c = 0; c < 3 * nWalls_; ++c)
@@ -418,6 +430,7 @@ long long Simulation::stateBytes() const {
   add(cells_.keys);
   for (const auto *v : {&cells_.cell, &cells_.order, &cells_.cellStart, &cells_.cellEnd})
     add(*v);
+  add(closingRows_);
   return total;
 }
 

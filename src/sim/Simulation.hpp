@@ -145,6 +145,8 @@ public:
   /// The work items the bond and contact kernels take (KernelItems::Auto resolved by backend when
   /// the engine is made; fixed for the engine's life).
   KernelItems kernelItems() const { return items_; }
+  /// The closing kernel's passes (ClosingItems::Auto resolved by backend).
+  ClosingItems closingItems() const { return closing_; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
   static long long deviceBytesInUse();
   /// Memory free for the simulation's arrays: the device's (cudaMemGetInfo) on CUDA, the host's
@@ -207,6 +209,8 @@ private:
 
   SimParams params_;
   KernelItems items_ = KernelItems::Particle;
+  ClosingItems closing_ = ClosingItems::Reduce;
+  ClosingRows closingRows_; ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
   ParticleState particles_;
   BondState bonds_;
   ContactState contacts_;
