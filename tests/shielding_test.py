@@ -91,6 +91,23 @@ def main():
     window_mean = 1000.0 + 4000.0 / (10.0 / DT)  # the single leg's over its window: one peak in 10 s
     close(r["jacket"]["mean_N_single"], total.mean() / (3 * window_mean), "jacket mean / 3 singles")
 
+    # A table of a whole-run reference worked again against the windowed single leg: the same
+    # factors as from the records.
+    out_whole = os.path.join(tmp, "whole_first.csv")
+    loads = os.path.join(tmp, "single", "loads.h5")
+    os.rename(loads, loads + ".away")
+    run(tool, os.path.join(tmp, "jacket"), os.path.join(tmp, "single"), "--window", "10", "--csv", out_whole)
+    os.rename(loads + ".away", loads)
+    if abs(float(rows_of(out_whole)["leg3"]["mean_N_single"]) - 0.25) < 1e-6:
+        sys.exit("the whole-run reference gave the windowed factor")
+    out_again = os.path.join(tmp, "again.csv")
+    run(tool, out_whole, os.path.join(tmp, "single"), "--window", "10", "--csv", out_again)
+    again = rows_of(out_again)
+    for leg in ("leg1", "leg2", "leg3", "jacket"):
+        for s in ("F0_N_single", "mean_N_single"):
+            close(again[leg][s], float(r[leg][s]), f"{leg} {s} from the table")
+        close(again[leg]["F0_N"], float(r[leg]["F0_N"]), f"{leg} F0 kept")
+
     # Without the single leg's records: its whole-run mean, which the empty end of its run dilutes.
     os.remove(os.path.join(tmp, "single", "loads.h5"))
     out2 = os.path.join(tmp, "whole.csv")

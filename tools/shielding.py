@@ -19,6 +19,10 @@ mean along x and z. Each is divided by
 
 The jacket's row is its summed load over the whole run against as many single legs. Without the
 jacket's loads.h5 the legs' whole-run statistics from its summary.json are used.
+
+JACKET_RUN may also be a table this tool wrote (OUT.csv): its legs' windows, F0 and means and the
+jacket's row are kept as they were measured, and only the factors against the single leg are
+worked again, for a jacket whose records were not kept against a single leg's that are.
 """
 import csv
 import json
@@ -70,6 +74,59 @@ def ratio(a, b):
     return a / b if b else float("nan")
 
 
+def single_reference(single, single_loads, window):
+    """The single leg's F0 and means: over its own first window of ice when its records are there,
+    else its whole-run statistics; and which of the two."""
+    if single_loads:
+        t, r = read_records(single_loads, ["structure_Fx_N", "structure_Fz_N"])
+        if "structure_Fx_N" in r:
+            fx = r["structure_Fx_N"]
+            ref = windowed(t, fx, r.get("structure_Fz_N"), window, ICE_FRACTION * np.abs(fx).max())
+            if ref is not None:
+                return ref, f"first {window:g} s of ice"
+    return {s: single.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}, "whole run"
+
+
+def write_table(out, rows):
+    with open(out, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+        w.writeheader()
+        w.writerows(rows)
+
+
+def from_table(table, single_path, window, out):
+    """The factors against the single leg worked again on a table this tool wrote."""
+    with open(table) as f:
+        rows = list(csv.DictReader(f))
+    if not rows or rows[-1].get("leg") != "jacket" or "F0_N_single" not in rows[0]:
+        print(f"shielding.py: {table} is not a table of shielding.py", file=sys.stderr)
+        return 2
+    single, single_loads = run_files(single_path)
+    if "legs" in single:
+        print(f"shielding.py: {single_path} is a jacket's run; give a single leg's", file=sys.stderr)
+        return 2
+    ref, ref_kind = single_reference(single, single_loads, window)
+    legs = rows[:-1]
+    for r in rows:
+        for k, v in r.items():
+            if k not in ("leg", "offset_m"):
+                r[k] = float(v) if v not in ("", None) else float("nan")
+    for r in legs:
+        for s in ("F0_N", "mean_N", "mean_N_z"):
+            r[s + "_single"] = ratio(r[s], ref.get(s, float("nan")))
+    for s in ("F0_N", "mean_N", "mean_N_z"):
+        rows[-1][s + "_single"] = ratio(rows[-1][s], len(legs) * ref.get(s, float("nan")))
+    print(f"jacket: {table} (as measured); single leg: {single.get('case')} ({ref_kind}: F0 "
+          f"{ref['F0_N']:.4g} N, mean {ref['mean_N']:.4g} N)")
+    print(f"{'leg':8s} {'ice at':>7s} {'F0 [N]':>10s} {'/single':>8s} {'mean [N]':>10s} {'/single':>8s}")
+    for r in rows:
+        print(f"{r['leg']:8s} {r['first_ice_s']:7.2f} {r['F0_N']:10.4g} {r['F0_N_single']:8.3f} "
+              f"{r['mean_N']:10.4g} {r['mean_N_single']:8.3f}")
+    if out:
+        write_table(out, rows)
+    return 0
+
+
 def main(argv):
     args = list(argv[1:])
     window, out = 25.0, None
@@ -84,6 +141,8 @@ def main(argv):
     if len(args) != 2 or window <= 0:
         print(__doc__.strip(), file=sys.stderr)
         return 2
+    if args[0].endswith(".csv"):
+        return from_table(args[0], args[1], window, out)
     (jacket, jacket_loads), (single, single_loads) = run_files(args[0]), run_files(args[1])
     if "legs" not in jacket:
         print(f"shielding.py: {args[0]} is not a jacket's run (no 'legs' in its summary)", file=sys.stderr)
@@ -93,16 +152,7 @@ def main(argv):
         return 2
     names = list(jacket["legs"].keys())
 
-    # The single leg's reference: over its own window when its records are there.
-    ref, ref_kind = None, "whole run"
-    if single_loads:
-        t, r = read_records(single_loads, ["structure_Fx_N", "structure_Fz_N"])
-        if "structure_Fx_N" in r:
-            fx = r["structure_Fx_N"]
-            ref = windowed(t, fx, r.get("structure_Fz_N"), window, ICE_FRACTION * np.abs(fx).max())
-            ref_kind = f"first {window:g} s of ice"
-    if ref is None:
-        ref = {s: single.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}
+    ref, ref_kind = single_reference(single, single_loads, window)
 
     rows = []
     if jacket_loads:
@@ -145,10 +195,7 @@ def main(argv):
     print(f"(front legs: {', '.join(f['leg'] for f in front) or 'none'}; "
           f"the jacket's row: its summed load over the whole run against {n} single legs)")
     if out:
-        with open(out, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-            w.writeheader()
-            w.writerows(rows)
+        write_table(out, rows)
     return 0
 
 
