@@ -11,7 +11,8 @@
 # ICEDEM_PERF_SIZES sets the bench's sizes (default 1e4,1e5,1e6,4e6); ICEDEM_PERF_CLOSING the
 # closing-kernel passes to compare (default "auto"; for example "reduce split"): the bench runs
 # each in turn, twice over (ICEDEM_PERF_ROUNDS), and ncu measures each, with the spread of the
-# multiprocessors' active cycles (the slowest, mean and fastest SM) beside the durations.
+# multiprocessors' active cycles (the slowest, mean and fastest SM) beside the durations;
+# ICEDEM_PERF_HSVA=0 leaves out the HSVA runs.
 set -uo pipefail
 if [ $# -lt 2 ]; then
   sed -n '2,10p' "$0" >&2
@@ -42,8 +43,9 @@ for round in $(seq "${ICEDEM_PERF_ROUNDS:-1}"); do
     done
   done
 done
-if command -v ncu >/dev/null 2>&1 && [ "$(left)" -gt 200 ]; then
+if command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
+    [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
     # The launches of the 200 warm-up steps skipped (3 kernels a step, 4 with the split closing
     # pass; "auto" counted as 3): then 12 steps of the warm-up's end.
     per=3
@@ -60,6 +62,7 @@ if command -v ncu >/dev/null 2>&1 && [ "$(left)" -gt 200 ]; then
   done
 fi
 n=${#engines[@]}
+[ "${ICEDEM_PERF_HSVA:-1}" = 0 ] && engines=()
 for e in "${engines[@]}"; do
   limit=$(($(left) / n - 10))
   n=$((n - 1))
