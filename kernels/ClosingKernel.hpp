@@ -64,6 +64,21 @@ struct ClosingSettings {
   bool kick = true; ///< false: forces only (the first force evaluation), velocities unchanged
 };
 
+/// \brief The closing kernel's sums (3 fixed-point force sums a wall, then the largest squared
+/// displacement as the bits of a non-negative double): empty, and two of them joined.
+KOKKOS_INLINE_FUNCTION void closingSumsInit(long long *v, unsigned count) {
+  for (unsigned k = 0; k < count; ++k)
+    v[k] = 0;
+}
+KOKKOS_INLINE_FUNCTION void closingSumsJoin(ICEDEM_JOIN_QUALIFIER long long *dst,
+                                            const ICEDEM_JOIN_QUALIFIER long long *src, unsigned count) {
+  for (unsigned k = 0; k + 1 < count; ++k)
+    dst[k] += src[k];
+  const unsigned last = count - 1;
+  if (src[last] > dst[last])
+    dst[last] = src[last];
+}
+
 /// \brief Where a particle's share of the closing kernel's sums goes: into the reduction's
 /// running value (Reduce) or into the particle's own row of a scratch array that a second pass
 /// sums (Rows). Each wall's entry is set once per particle, or left empty; the displacement once.
@@ -116,17 +131,10 @@ template <class Law> struct ClosingKernel {
   WallView walls;
   ClosingSettings s;
 
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
-    for (unsigned k = 0; k < value_count; ++k)
-      v[k] = 0;
-  }
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    for (unsigned k = 0; k + 1 < value_count; ++k)
-      dst[k] += src[k];
-    const unsigned last = value_count - 1;
-    if (src[last] > dst[last])
-      dst[last] = src[last];
+    closingSumsJoin(dst, src, value_count);
   }
   KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return llround(f / kForceQuantum); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
@@ -211,17 +219,10 @@ struct ClosingRowsSum {
   using value_type = long long[];
   unsigned value_count;
   ClosingRows rows;
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
-    for (unsigned k = 0; k < value_count; ++k)
-      v[k] = 0;
-  }
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    for (unsigned k = 0; k + 1 < value_count; ++k)
-      dst[k] += src[k];
-    const unsigned last = value_count - 1;
-    if (src[last] > dst[last])
-      dst[last] = src[last];
+    closingSumsJoin(dst, src, value_count);
   }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     const unsigned last = value_count - 1;

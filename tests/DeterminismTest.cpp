@@ -28,6 +28,13 @@ Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto) 
   return Simulation(p, s);
 }
 
+/// The command line of 0.06 s of the HSVA cone breaking a small sheet (bonds break, the cone
+/// carries load from the first steps).
+std::string shrunkHsva() {
+  return test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set plate.width=0.8 --set "
+                             "structure.position=[0.906,0.4,0.0] --set run.end_time=0.06 --set run.snapshot_interval=0";
+}
+
 template <class T> bool bitEqual(const std::vector<T> &a, const std::vector<T> &b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
@@ -108,9 +115,7 @@ TEST(Determinism, ThreadCountChangesNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_threads_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string hsva = test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set "
-                                               "plate.width=0.8 --set structure.position=[0.906,0.4,0.0] --set "
-                                               "run.end_time=0.06 --set run.snapshot_interval=0";
+  const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --threads 1", out / "one"));
   ASSERT_TRUE(test::runQuiet(hsva + " --threads 2 --set run.sort_interval=37", out / "two"));
   const auto a = readCheckpoint((out / "one" / "checkpoint.h5").string());
@@ -140,9 +145,7 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string hsva = test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set "
-                                               "plate.width=0.8 --set structure.position=[0.906,0.4,0.0] --set "
-                                               "run.end_time=0.06 --set run.snapshot_interval=0";
+  const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
