@@ -267,15 +267,15 @@ void Simulation::computeForces(double atTime, bool kick) {
     if (int(closingRows_.extent(0)) < owned || int(closingRows_.extent(1)) != columns)
       closingRows_ = ClosingRows(Kokkos::view_alloc("closing_rows", Kokkos::WithoutInitializing), owned + owned / 8 + 1,
                                  columns); // room for migrations between ranks
-    timers_.time("icedem::walls_water_kick", [&] {
-      withContactLaw(params_.contactModel,
-                     [&](auto law) { closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, packed); });
-    });
-  } else {
-    timers_.time("icedem::walls_water_kick", [&] {
-      withContactLaw(params_.contactModel, [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, packed); });
-    });
   }
+  timers_.time("icedem::walls_water_kick", [&] {
+    withContactLaw(params_.contactModel, [&](auto law) {
+      if (closing_ == ClosingItems::Split)
+        closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, packed);
+      else
+        closeStep(law, particles_, contacts_, walls_, s, packed);
+    });
+  });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
   for (int c = 0; c < 3 * nWalls_; ++c)
