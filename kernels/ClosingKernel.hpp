@@ -15,16 +15,19 @@
 /// the kick may update the velocity in the same pass without a race.
 ///
 /// Two forms (ClosingItems): one parallel_reduce over the particles (closeStep), or a parallel_for
-/// that writes each particle's shares of the sums into its own row of a scratch array and a
-/// reduction of those rows (closeStepSplit). Kokkos gives a reduction over a runtime-sized array
-/// at most as many blocks as a block has threads on a GPU; the split form leaves the heavy
-/// per-particle pass free of that limit and of the reduction's shared memory.
+/// that writes each particle's shares of the sums into its own row of a scratch array, then one
+/// team per chunk of each column that sums it (closeStepSplit). Kokkos gives a reduction over a runtime-sized array
+/// at most as many blocks as a block has threads on a GPU, and its shared memory grows with the
+/// array (3 integers a wall); the split form leaves the heavy per-particle pass free of both, and
+/// its column sums are plain integer team reductions whatever the number of walls.
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "models/ContactLaw.hpp"
 #include "models/WaterLaw.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <utility>
 
 namespace icedem {
 
@@ -99,8 +102,12 @@ struct ReduceSink {
 };
 
 /// \brief The scratch rows of the split closing pass: a particle's fixed-point force on each wall
-/// (3 per wall), then the bits of its squared displacement; written by the particle only.
-using ClosingRows = Kokkos::View<long long **, MemSpace>;
+/// (3 per wall), then the bits of its squared displacement; written by the particle only. Column
+/// by column in memory on every backend, so that the sums read each column in one sweep.
+using ClosingRows = Kokkos::View<long long **, Kokkos::LayoutLeft, MemSpace>;
+/// \brief The split pass's partial sums: column c's chunk j at c * chunks + j; and their host copy.
+using ClosingPartials = Kokkos::View<long long *, MemSpace>;
+using ClosingPartialsHost = ClosingPartials::HostMirror;
 
 struct RowSink {
   ClosingRows rows;
@@ -213,25 +220,69 @@ template <class Law> struct ClosingRowsKernel {
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const { k.particle(i, RowSink{rows, i, k.value_count - 1}); }
 };
 
-/// \brief The second pass: the rows summed (the wall forces) and their largest displacement, the
-/// same integers as the one-pass reduction gives.
-struct ClosingRowsSum {
-  using value_type = long long[];
-  unsigned value_count;
+/// \brief How the second pass cuts the rows: each column into `chunks` runs of `rows` rows, one
+/// team each, so that every column is read once and at least ~256 teams share the work (each of
+/// at least 2048 rows).
+struct ClosingChunks {
+  int chunks, rows;
+};
+inline ClosingChunks closingChunksFor(int n, int columns) {
+  constexpr int kTeams = 256, kMinRows = 2048;
+  const int byRows = (n + kMinRows - 1) / kMinRows;
+  const int chunks = std::max(1, std::min((kTeams + columns - 1) / columns, byRows));
+  return {chunks, std::max(1, (n + chunks - 1) / chunks)};
+}
+
+/// \brief The second pass: one team per chunk of one column sums its rows (the force columns)
+/// or takes their largest (the displacement column) into its partial. Integers: the order of
+/// the additions does not change the sum.
+struct ClosingColumnSums {
+  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
+  using Team = Policy::member_type;
   ClosingRows rows;
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    closingSumsJoin(dst, src, value_count);
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
-    const unsigned last = value_count - 1;
-    for (unsigned c = 0; c < last; ++c)
-      out[c] += rows(i, c);
-    if (rows(i, last) > out[last])
-      out[last] = rows(i, last);
+  ClosingPartials partials;
+  int n, last;
+  ClosingChunks cut;
+  KOKKOS_INLINE_FUNCTION void operator()(const Team &team) const {
+    const int c = team.league_rank() / cut.chunks, j = team.league_rank() % cut.chunks;
+    const int b = j * cut.rows, e = b + cut.rows < n ? b + cut.rows : n;
+    long long v = 0;
+    if (c == last)
+      Kokkos::parallel_reduce(
+          Kokkos::TeamThreadRange(team, b, e > b ? e : b),
+          [&](const int i, long long &m) {
+            if (rows(i, c) > m)
+              m = rows(i, c);
+          },
+          Kokkos::Max<long long>(v));
+    else
+      Kokkos::parallel_reduce(
+          Kokkos::TeamThreadRange(team, b, e > b ? e : b), [&](const int i, long long &sum) { sum += rows(i, c); }, v);
+    Kokkos::single(Kokkos::PerTeam(team), [&]() { partials(c * cut.chunks + j) = v; });
   }
 };
+
+/// \brief The second pass alone: the first `count` columns of `rows`' first `n` rows into
+/// `packed` (the force columns summed, the last column's largest, 0 where n is 0), through
+/// `partials` and its host copy `host`.
+inline void sumClosingRows(const ClosingRows &rows, int n, int count, const ClosingPartials &partials,
+                           const ClosingPartialsHost &host, long long *packed) {
+  const int last = count - 1;
+  const ClosingChunks cut = closingChunksFor(n, count);
+  Kokkos::parallel_for("icedem::closing_sums", ClosingColumnSums::Policy(count * cut.chunks, Kokkos::AUTO),
+                       ClosingColumnSums{rows, partials, n, last, cut});
+  const auto used = std::make_pair(0, count * cut.chunks);
+  Kokkos::deep_copy(Kokkos::subview(host, used), Kokkos::subview(partials, used));
+  closingSumsInit(packed, unsigned(count));
+  for (int c = 0; c < count; ++c)
+    for (int j = 0; j < cut.chunks; ++j) {
+      const long long v = host(c * cut.chunks + j);
+      if (c < last)
+        packed[c] += v;
+      else if (v > packed[c])
+        packed[c] = v;
+    }
+}
 
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
@@ -244,15 +295,18 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
 }
 
 /// \brief The same in two passes (ClosingItems::Split): the per-particle work as a parallel_for
-/// that fills `rows` (at least nOwned x (3 nWalls + 1)), then a reduction of the rows alone.
-/// The sums are integers and the maximum is exact, so `packed` receives the same values.
+/// that fills `rows` (at least nOwned x (3 nWalls + 1)), then one team per chunk of a column sums
+/// it into `partials` (at least closingChunksFor(nOwned, 3 nWalls + 1).chunks per column), whose
+/// host copy `host` the host adds up. The sums are integers and the maximum is exact, so `packed`
+/// receives the same values as closeStep gives.
 template <class Law>
 void closeStepSplit(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                    const ClosingSettings &settings, const ClosingRows &rows, long long *packed) {
-  const unsigned count = (unsigned)(3 * settings.nWalls + 1);
-  ClosingRowsKernel<Law> k{ClosingKernel<Law>{count, ps, cs, walls, settings}, rows};
-  Kokkos::parallel_for("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k);
-  Kokkos::parallel_reduce("icedem::closing_sums", RangePolicy(0, ps.nOwned), ClosingRowsSum{count, rows}, packed);
+                    const ClosingSettings &settings, const ClosingRows &rows, const ClosingPartials &partials,
+                    const ClosingPartialsHost &host, long long *packed) {
+  const int count = 3 * settings.nWalls + 1, n = ps.nOwned;
+  ClosingRowsKernel<Law> k{ClosingKernel<Law>{unsigned(count), ps, cs, walls, settings}, rows};
+  Kokkos::parallel_for("icedem::walls_water_kick", RangePolicy(0, n), k);
+  sumClosingRows(rows, n, count, partials, host, packed);
 }
 
 } // namespace icedem

@@ -14,15 +14,18 @@ inline void integrateDrift(const ParticleState &ps, double dt, const Vec3 &gravi
         const int flag = ps.flags(i);
         if (flag == kFixed || flag == kFrozen)
           return;
-        if (flag == kDriven) {
-          store3(ps.v, i, driveVelocity);
-          store3(ps.w, i, Vec3{});
-        } else {
+        // Every load first and the new velocity kept in registers: the loads go out together,
+        // and the drift does not read back the velocity it has just stored.
+        const Vec3 x = load3(ps.x, i);
+        Vec3 v = driveVelocity, w;
+        if (flag != kDriven) {
           const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
-          store3(ps.v, i, load3(ps.v, i) + (0.5 * dt) * (invM * load3(ps.f, i) + gravity));
-          store3(ps.w, i, load3(ps.w, i) + (0.5 * dt * invI) * load3(ps.t, i));
+          v = load3(ps.v, i) + (0.5 * dt) * (invM * load3(ps.f, i) + gravity);
+          w = load3(ps.w, i) + (0.5 * dt * invI) * load3(ps.t, i);
         }
-        store3(ps.x, i, load3(ps.x, i) + dt * load3(ps.v, i));
+        store3(ps.v, i, v);
+        store3(ps.w, i, w);
+        store3(ps.x, i, x + dt * v);
       });
 }
 

@@ -75,7 +75,7 @@ enum class ClosingItems {
   Auto,   ///< the engine's choice by backend (closingItemsFor); never passed to a kernel
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
   Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
-          ///< a reduction of the rows
+          ///< integer sums of the rows' columns (a team per chunk of a column)
 };
 
 /// \brief The closing kernel's passes under ClosingItems::Auto on this backend.

@@ -6,9 +6,11 @@
 #include "src/geometry/Builders.hpp"
 #include "src/physics/CaseLaws.hpp"
 #include "src/io/Checkpoint.hpp"
+#include "kernels/ClosingKernel.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -141,6 +143,41 @@ TEST(Determinism, ThreadCountChangesNothing) {
 // wall forces are integer sums and the displacement test a maximum, so the HSVA cone breaking a
 // small sheet (bonds breaking, the cone's load at every step) ends the same bit for bit, its load
 // records and its state.
+// The split closing pass's column sums (sumClosingRows) against a serial sum of the same rows:
+// force columns of either sign summed exactly, the displacement column's largest, for row counts
+// that give one chunk, a partial last chunk and many chunks, with one wall and with 12 and 16.
+TEST(Determinism, ClosingColumnSumsAreExact) {
+  for (const int count : {4, 37, 49})
+    for (const int n : {0, 1, 2047, 4099, 100003}) {
+      const ClosingChunks cut = closingChunksFor(n, count);
+      ASSERT_GE(cut.chunks, 1);
+      ASSERT_LE(cut.chunks, (256 + count - 1) / count);
+      ASSERT_GE((long long)cut.chunks * cut.rows, n);
+      ClosingRows rows("rows", n + 3, count); // more rows than summed: the extra ones are left out
+      auto h = Kokkos::create_mirror_view(rows);
+      std::vector<long long> expected(count, 0);
+      unsigned long long state = 88172645463325252ull + unsigned(n) * 31u + unsigned(count);
+      for (int i = 0; i < n + 3; ++i)
+        for (int c = 0; c < count; ++c) {
+          state ^= state << 13, state ^= state >> 7, state ^= state << 17; // xorshift64
+          const long long v = c + 1 < count ? (long long)(state % (1ull << 41)) - (1ll << 40) : (long long)(state >> 2);
+          h(i, c) = v;
+          if (i >= n)
+            continue;
+          if (c + 1 < count)
+            expected[c] += v;
+          else
+            expected[c] = std::max(expected[c], v);
+        }
+      Kokkos::deep_copy(rows, h);
+      ClosingPartials partials("partials", count * ((256 + count - 1) / count));
+      auto host = Kokkos::create_mirror_view(partials);
+      std::vector<long long> packed(count, -1);
+      sumClosingRows(rows, n, count, partials, host, packed.data());
+      EXPECT_EQ(packed, expected) << count << " columns, " << n << " rows";
+    }
+}
+
 TEST(Determinism, ClosingPassesChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing_" + std::to_string(::getpid()));

@@ -267,11 +267,18 @@ void Simulation::computeForces(double atTime, bool kick) {
     if (int(closingRows_.extent(0)) < owned || int(closingRows_.extent(1)) != columns)
       closingRows_ = ClosingRows(Kokkos::view_alloc("closing_rows", Kokkos::WithoutInitializing), owned + owned / 8 + 1,
                                  columns); // room for migrations between ranks
+    // At most ceil(256 / columns) chunks a column (closingChunksFor), whatever the rows.
+    const int partials = columns * ((256 + columns - 1) / columns);
+    if (int(closingPartials_.extent(0)) != partials) {
+      closingPartials_ = ClosingPartials("closing_partials", partials);
+      closingPartialsHost_ = Kokkos::create_mirror_view(closingPartials_);
+    }
   }
   timers_.time("icedem::walls_water_kick", [&] {
     withContactLaw(params_.contactModel, [&](auto law) {
       if (closing_ == ClosingItems::Split)
-        closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, packed);
+        closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
+                       packed);
       else
         closeStep(law, particles_, contacts_, walls_, s, packed);
     });
@@ -431,6 +438,7 @@ long long Simulation::stateBytes() const {
   for (const auto *v : {&cells_.cell, &cells_.order, &cells_.cellStart, &cells_.cellEnd})
     add(*v);
   add(closingRows_);
+  add(closingPartials_);
   return total;
 }
 

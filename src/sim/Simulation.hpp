@@ -210,7 +210,9 @@ private:
   SimParams params_;
   KernelItems items_ = KernelItems::Particle;
   ClosingItems closing_ = ClosingItems::Reduce;
-  ClosingRows closingRows_; ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
+  ClosingRows closingRows_;         ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
+  ClosingPartials closingPartials_; ///< its column sums' partials, and their host copy
+  ClosingPartialsHost closingPartialsHost_;
   ParticleState particles_;
   BondState bonds_;
   ContactState contacts_;
