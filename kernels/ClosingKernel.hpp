@@ -15,11 +15,11 @@
 /// the kick may update the velocity in the same pass without a race.
 ///
 /// Two forms (ClosingItems): one parallel_reduce over the particles (closeStep), or a parallel_for
-/// that writes each particle's shares of the sums into its own row of a scratch array, then one
-/// team per chunk of each column that sums it (closeStepSplit). Kokkos gives a reduction over a runtime-sized array
-/// at most as many blocks as a block has threads on a GPU, and its shared memory grows with the
-/// array (3 integers a wall); the split form leaves the heavy per-particle pass free of both, and
-/// its column sums are plain integer team reductions whatever the number of walls.
+/// that writes each particle's shares of the sums into its own row of a scratch array, then a team
+/// per chunk of each column that sums it (closeStepSplit). Kokkos gives a reduction over a
+/// runtime-sized array at most as many blocks as a block has threads on a GPU, and its shared
+/// memory grows with the array (3 integers a wall); the split form leaves the heavy per-particle
+/// pass free of both, and its column sums are plain integer team reductions whatever the walls.
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "models/ContactLaw.hpp"
