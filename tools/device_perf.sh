@@ -12,7 +12,10 @@
 # closing-kernel passes to compare (default "auto"; for example "reduce split"): the bench runs
 # each in turn, twice over (ICEDEM_PERF_ROUNDS), and ncu measures each, with the spread of the
 # multiprocessors' active cycles (the slowest, mean and fastest SM) beside the durations;
-# ICEDEM_PERF_HSVA=0 leaves out the HSVA runs.
+# ICEDEM_PERF_HSVA=0 leaves out the HSVA runs. ICEDEM_PERF_BATCH=K adds the bench of K sheets
+# side by side (K walls) at ICEDEM_PERF_BATCH_SIZE particles in all (default 5e4), with each
+# closing form; ICEDEM_PERF_JACKET=SECONDS adds cases/bohai/jacket4_4D_45deg.toml for that much
+# simulated time with each closing form, its summary into OUT/jacket_FORM.json (both before ncu).
 set -uo pipefail
 if [ $# -lt 2 ]; then
   sed -n '2,10p' "$0" >&2
@@ -43,6 +46,23 @@ for round in $(seq "${ICEDEM_PERF_ROUNDS:-1}"); do
     done
   done
 done
+if [ -n "${ICEDEM_PERF_BATCH:-}" ]; then
+  for c in "${closings[@]}"; do
+    timeout 120 ./icedem bench --particles "${ICEDEM_PERF_BATCH_SIZE:-5e4}" --batch "$ICEDEM_PERF_BATCH" --steps 400 \
+      --warmup 200 --closing "$c" --label "FP64, closing $c, batch $ICEDEM_PERF_BATCH, ${card:-GPU}, CUDA, $day" \
+      -o "$out" >>"$log" 2>&1
+    echo "bench batch $ICEDEM_PERF_BATCH closing $c: status $? after $SECONDS s" >>"$log"
+  done
+fi
+if [ -n "${ICEDEM_PERF_JACKET:-}" ]; then
+  for c in "${closings[@]}"; do
+    rm -rf "/tmp/device_perf_jacket_$c"
+    timeout 150 ./icedem run cases/bohai/jacket4_4D_45deg.toml --set run.end_time="$ICEDEM_PERF_JACKET" \
+      --set run.snapshot_interval=0 --set run.closing_kernel="\"$c\"" -q -o "/tmp/device_perf_jacket_$c" >>"$log" 2>&1
+    echo "jacket $ICEDEM_PERF_JACKET s closing $c: status $? after $SECONDS s" >>"$log"
+    cp "/tmp/device_perf_jacket_$c/summary.json" "$out/jacket_$c.json" 2>/dev/null
+  done
+fi
 if command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
     [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
