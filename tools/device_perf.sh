@@ -18,7 +18,7 @@
 # simulated time with each closing form, its summary into OUT/jacket_FORM.json (both before ncu).
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,10p' "$0" >&2
+  sed -n '2,18p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
