@@ -65,6 +65,10 @@ struct ClosingSettings {
   double dt = 0.0;
   int nWalls = 0;
   bool kick = true; ///< false: forces only (the first force evaluation), velocities unchanged
+  /// With the kick, also the next step's first half kick and drift (integrateDrift's arithmetic):
+  /// the state is left at the next step's positions and half-step velocities, and that step skips
+  /// its drift kernel.
+  bool drift = false;
 };
 
 /// \brief The closing kernel's sums (3 fixed-point force sums a wall, then the largest squared
@@ -193,19 +197,33 @@ template <class Law> struct ClosingKernel {
     store3(ps.t, i, t);
 
     // Second half kick, then the position the next drift gives (the same arithmetic as
-    // integrateDrift), for the rebuild test of the next step.
+    // integrateDrift), for the rebuild test of the next step; with s.drift, that drift itself.
     Vec3 xNext = x;
     if (flag == kFree) {
       const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
       if (s.kick) {
         v = v + (0.5 * s.dt) * (invM * f + s.gravity);
         w = w + (0.5 * s.dt * invI) * t;
+      }
+      if (s.drift) {
+        v = v + (0.5 * s.dt) * (invM * f + s.gravity);
+        w = w + (0.5 * s.dt * invI) * t;
+        xNext = x + s.dt * v;
+        store3(ps.x, i, xNext);
+      } else {
+        xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
+      }
+      if (s.kick) {
         store3(ps.v, i, v);
         store3(ps.w, i, w);
       }
-      xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
     } else if (flag == kDriven) {
       xNext = x + s.dt * s.driveVelocity;
+      if (s.drift) {
+        store3(ps.v, i, s.driveVelocity);
+        store3(ps.w, i, Vec3{});
+        store3(ps.x, i, xNext);
+      }
     }
     const Vec3 d = xNext - load3(ps.xRef, i);
     sink.displacement(doubleBits(dot(d, d)));

@@ -178,6 +178,51 @@ TEST(Determinism, ClosingColumnSumsAreExact) {
     }
 }
 
+TEST(Determinism, FusedDriftChangesNothing) {
+  // The drift done by the previous step's closing kernel against its own kernel every step: the
+  // same state, records and loads bit for bit. Snapshots every 10 ms and records every 1 ms make
+  // many steps unfused (each must leave the state whole: reading a drifted state throws).
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_drift_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = shrunkHsva() + " --set run.snapshot_interval=0.01";
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.drift_kernel=separate", out / "separate"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.drift_kernel=fused", out / "fused"));
+  const auto a = readCheckpoint((out / "separate" / "checkpoint.h5").string());
+  const auto b = readCheckpoint((out / "fused" / "checkpoint.h5").string());
+  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
+  EXPECT_EQ(test::readFile(out / "separate" / "loads.csv"), test::readFile(out / "fused" / "loads.csv"));
+  EXPECT_GT(test::jsonNumber(test::readFile(out / "fused" / "summary.json"), "Fx_step_max_N"), 1.0);
+  fs::remove_all(out);
+}
+
+TEST(Determinism, DriftedStateIsNotRead) {
+  // Between a step that fused the next drift and the next step, the positions are the next
+  // step's: a read of them throws; a step without the fusion makes them whole again, the same
+  // bits as stepping without it throughout.
+  Simulation a = defaultCase(10), b = defaultCase(10);
+  for (int k = 0; k < 200; ++k) {
+    a.step(true);
+    b.step(false);
+  }
+  EXPECT_TRUE(a.drifted());
+  EXPECT_FALSE(b.drifted());
+  EXPECT_THROW(a.diagnostics(0, a.particleCount()), std::logic_error);
+  EXPECT_THROW(a.hostParticles(), std::logic_error);
+  CheckpointData data;
+  EXPECT_THROW(a.saveState(data, "engine"), std::logic_error);
+  a.step(false);
+  b.step(false);
+  EXPECT_FALSE(a.drifted());
+  const HostParticles ha = a.hostParticles(), hb = b.hostParticles();
+  EXPECT_TRUE(bitEqual(ha.x, hb.x));
+  EXPECT_TRUE(bitEqual(ha.v, hb.v));
+  EXPECT_EQ(a.diagnostics(0, a.particleCount()).kineticTranslation,
+            b.diagnostics(0, b.particleCount()).kineticTranslation);
+}
+
 TEST(Determinism, ClosingPassesChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing_" + std::to_string(::getpid()));

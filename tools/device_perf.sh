@@ -16,9 +16,11 @@
 # side by side (K walls) at ICEDEM_PERF_BATCH_SIZE particles in all (default 5e4), with each
 # closing form; ICEDEM_PERF_JACKET=SECONDS adds cases/bohai/jacket4_4D_45deg.toml for that much
 # simulated time with each closing form, its summary into OUT/jacket_FORM.json (both before ncu).
+# ICEDEM_PERF_DRIFT lists the drift forms of the bench at the sizes (default "fused"; for example
+# "fused separate"); the other measurements take the first.
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,18p' "$0" >&2
+  sed -n '2,20p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
@@ -34,22 +36,25 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader >>
 day=$(date -u +%F)
 left() { echo $((deadline - SECONDS)); }
 closings=(${ICEDEM_PERF_CLOSING:-auto})
+drifts=(${ICEDEM_PERF_DRIFT:-fused})
 for round in $(seq "${ICEDEM_PERF_ROUNDS:-1}"); do
   for e in "${engines[@]}"; do
     precision=FP64
     [ "$e" = icedem_fp32 ] && precision="FP32 state"
     for c in "${closings[@]}"; do
-      timeout 150 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 \
-        --items fused --closing "$c" --label "$precision, closing $c, round $round, ${card:-GPU}, CUDA, $day" \
-        -o "$out" >>"$log" 2>&1
-      echo "bench $e closing $c round $round: status $? after $SECONDS s" >>"$log"
+      for d in "${drifts[@]}"; do
+        timeout 150 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 \
+          --items fused --closing "$c" --drift "$d" \
+          --label "$precision, closing $c, drift $d, round $round, ${card:-GPU}, CUDA, $day" -o "$out" >>"$log" 2>&1
+        echo "bench $e closing $c drift $d round $round: status $? after $SECONDS s" >>"$log"
+      done
     done
   done
 done
 if [ -n "${ICEDEM_PERF_BATCH:-}" ]; then
   for c in "${closings[@]}"; do
     timeout 120 ./icedem bench --particles "${ICEDEM_PERF_BATCH_SIZE:-5e4}" --batch "$ICEDEM_PERF_BATCH" --steps 400 \
-      --warmup 200 --closing "$c" --label "FP64, closing $c, batch $ICEDEM_PERF_BATCH, ${card:-GPU}, CUDA, $day" \
+      --warmup 200 --closing "$c" --drift "${drifts[0]}" --label "FP64, closing $c, batch $ICEDEM_PERF_BATCH, ${card:-GPU}, CUDA, $day" \
       -o "$out" >>"$log" 2>&1
     echo "bench batch $ICEDEM_PERF_BATCH closing $c: status $? after $SECONDS s" >>"$log"
   done
@@ -58,7 +63,7 @@ if [ -n "${ICEDEM_PERF_JACKET:-}" ]; then
   for c in "${closings[@]}"; do
     rm -rf "/tmp/device_perf_jacket_$c"
     timeout 150 ./icedem run cases/bohai/jacket4_4D_45deg.toml --set run.end_time="$ICEDEM_PERF_JACKET" \
-      --set run.snapshot_interval=0 --set run.closing_kernel="\"$c\"" -q -o "/tmp/device_perf_jacket_$c" >>"$log" 2>&1
+      --set run.snapshot_interval=0 --set run.closing_kernel="\"$c\"" --set run.drift_kernel="\"${drifts[0]}\"" -q -o "/tmp/device_perf_jacket_$c" >>"$log" 2>&1
     echo "jacket $ICEDEM_PERF_JACKET s closing $c: status $? after $SECONDS s" >>"$log"
     cp "/tmp/device_perf_jacket_$c/summary.json" "$out/jacket_$c.json" 2>/dev/null
   done
@@ -66,17 +71,18 @@ fi
 if command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
     [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
-    # The launches of the 200 warm-up steps skipped (3 kernels a step, 4 with the split closing
-    # pass; "auto" counted as 3): then 12 steps of the warm-up's end.
+    # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused, one
+    # more with the split closing pass; "auto" counted as one pass): then 12 steps of the warm-up's end.
     per=3
-    [ "$c" = split ] && per=4
+    [ "${drifts[0]}" = fused ] && per=2
+    [ "$c" = split ] && per=$((per + 1))
     timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
       --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
-      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" -o /tmp/device_perf_ncu \
+      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" -o /tmp/device_perf_ncu \
       >"$out/ncu_durations_$c.txt" 2>&1
     timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
       --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
-      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" \
+      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" \
       -o /tmp/device_perf_ncu >"$out/ncu_sections_$c.txt" 2>&1
     echo "ncu closing $c: after $SECONDS s" >>"$log"
   done
@@ -92,7 +98,7 @@ for e in "${engines[@]}"; do
   fi
   rm -rf "/tmp/device_perf_$e"
   timeout $((limit + 20)) ./"$e" run cases/hsva/cone_v380.toml --set run.snapshot_interval=0 -q \
-    --set run.closing_kernel="${closings[-1]}" \
+    --set run.closing_kernel="\"${closings[-1]}\"" --set run.drift_kernel="\"${drifts[0]}\"" \
     --wall-limit "$limit" -o "/tmp/device_perf_$e" >>"$log" 2>&1
   echo "HSVA 7 s with $e: status $? after $SECONDS s (wall limit $limit s)" >>"$log"
   cp "/tmp/device_perf_$e/summary.json" "$out/v380_$e.json" 2>/dev/null

@@ -43,12 +43,13 @@ std::string csvQuoted(const std::string &text) {
 /// evaluated from its own particle and writes only its own state, and no bond forces go through
 /// memory.
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
-                               bool fused, bool closingSplit) {
+                               bool fused, bool closingSplit, bool fusedDrift) {
   constexpr double R = sizeof(StateReal);
-  const double bondState = 7 * R;                   // shear, bending, twist
-  const double drift = 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
-  const double own = 3 * 24 + 3 * 8 + 4;            // own x v w r m I id
-  const double rows = bondSlots * (4 + 1);          // partner, intact of every slot
+  const double bondState = 7 * R; // shear, bending, twist
+  // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
+  const double drift = fusedDrift ? 24 : 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
+  const double own = 3 * 24 + 3 * 8 + 4;                              // own x v w r m I id
+  const double rows = bondSlots * (4 + 1);                            // partner, intact of every slot
   const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + 2 * bondState) // rest length, state r+w
                              : own + rows +
                                    0.5 * intactBondsPerParticle *
@@ -153,10 +154,13 @@ int benchMain(const BenchOptions &o, const char *argv0) {
         attachStructure(*c, params.dt);
       params.kernelItems = kernelItemsNamed(o.items);
       params.closingItems = closingItemsNamed(o.closing);
+      params.fusedDrift = o.drift == "fused";
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
+      // Every step with the next drift fused (where --drift allows it): nothing reads the state
+      // between the steps.
       auto step = [&] {
-        sim.step();
+        sim.step(true);
         for (auto &c : cases)
           if (c->hasStructure())
             advanceStructure(sim, c->legWalls, *c->structure, c->towing);
@@ -204,9 +208,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic =
-          trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch,
-                                  sim.kernelItems() == KernelItems::Fused, sim.closingItems() == ClosingItems::Split);
+      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
+                                                     o.batch, sim.kernelItems() == KernelItems::Fused,
+                                                     sim.closingItems() == ClosingItems::Split, params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -29,6 +29,7 @@ struct BenchOptions {
   int threads = 0;              ///< 0: the backend's default
   std::string items = "auto";   ///< work items of the bond and contact kernels: auto, particle, slot, fused
   std::string closing = "auto"; ///< passes of the closing kernel: auto, reduce, split
+  std::string drift = "fused";  ///< the drift: fused into the closing kernel, or separate
   std::string outDir = "runs/bench";
   std::string label;             ///< free text for the CSV (machine, card, date)
   std::vector<std::string> sets; ///< key=value overrides of the case

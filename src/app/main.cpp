@@ -59,6 +59,12 @@ int main(int argc, char **argv) {
           "rows; results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "reduce", "split"}));
+  benchCmd
+      ->add_option("--drift", bench.drift,
+                   "the drift: fused into the previous step's closing kernel, or separate (its own kernel; results "
+                   "identical)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"fused", "separate"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

@@ -110,6 +110,10 @@ void describeRun(RunConfig &r, Table &t) {
         "passes of the closing kernel (walls, water, second half kick): the engine's choice by backend, one "
         "reduction, or a per-particle pass then a reduction of its rows (every choice gives the same result bit for "
         "bit)");
+  t.str("drift_kernel", r.driftKernel, {"fused", "separate"},
+        "where the first half kick and the drift of a step are done: in the previous step's closing kernel, "
+        "whenever nothing reads the state between the two steps, or in a kernel of their own every step (either "
+        "gives the same result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "

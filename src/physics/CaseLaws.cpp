@@ -62,6 +62,7 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.sortInterval = c.run.sortInterval;
   p.kernelItems = kernelItemsNamed(c.run.kernelItems);
   p.closingItems = closingItemsNamed(c.run.closingKernel);
+  p.fusedDrift = c.run.driftKernel == "fused";
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

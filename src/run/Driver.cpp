@@ -72,11 +72,26 @@ bool allDone(const CaseList &cases) {
   return true;
 }
 
+/// Whether anything reads the particles' positions or velocities after step `step`: a record or a
+/// snapshot of a running case, a case's end (its last record, and its freezing in a batch), or the
+/// run's end. Only a step after which nothing does may fuse the next step's drift.
+bool stateReadAfter(const CaseList &cases, long long step, long long runSteps) {
+  if (step >= runSteps)
+    return true;
+  for (const auto &c : cases) {
+    if (c->done)
+      continue;
+    if (step % c->recordEvery == 0 || step >= c->totalSteps || (c->snapshotEvery > 0 && step % c->snapshotEvery == 0))
+      return true;
+  }
+  return false;
+}
+
 /// The engine's step; an unstable integration fails every running case (on several ranks it
 /// ends every rank at once, since it was found on this rank's particles alone).
-bool stepEngine(Simulation &sim, CaseList &cases, double dt, const Comm &comm) {
+bool stepEngine(Simulation &sim, CaseList &cases, double dt, const Comm &comm, bool driftAhead) {
   try {
-    sim.step();
+    sim.step(driftAhead);
     return true;
   } catch (const UnstableRun &e) {
     if (comm.distributed()) {
@@ -111,14 +126,10 @@ StepLoopOutcome stepCases(Simulation &sim, CaseList &cases, const SimParams &par
   const double checkpointEvery = cases[0]->config.run.checkpointInterval;
   double lastCheckpoint = 0.0, active = activeParticles(cases);
   const bool doneAtStart = allDone(cases);
+  // Stop, checkpoint and progress line, decided before a step and acted on after it: the step
+  // before a stop or a checkpoint then leaves the state whole (no drift fused into it).
+  double control[3] = {0.0, 0.0, 0.0};
   while (sim.steps() < runSteps && !doneAtStart) {
-    // Stop, checkpoint and progress line: one reduction of three numbers per step on several
-    // ranks, none on one.
-    const double wall = secondsSince(start);
-    double control[3] = {
-        stopRequested() || (options.wallLimit > 0 && secondsSince(processStart) >= options.wallLimit) ? 1.0 : 0.0,
-        checkpointEvery > 0 && wall - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0, progress.due(wall) ? 1.0 : 0.0};
-    comm.sumAndMax(control, 0, 3);
     if (control[0] > 0.0) {
       out.interrupted = out.stop = true;
       break;
@@ -127,10 +138,18 @@ StepLoopOutcome stepCases(Simulation &sim, CaseList &cases, const SimParams &par
       checkpoint(secondsSince(start));
       lastCheckpoint = secondsSince(start);
     }
+    // One reduction of three numbers per step on several ranks, none on one.
+    const double wall = secondsSince(start);
+    control[0] =
+        stopRequested() || (options.wallLimit > 0 && secondsSince(processStart) >= options.wallLimit) ? 1.0 : 0.0;
+    control[1] = checkpointEvery > 0 && wall - lastCheckpoint >= checkpointEvery ? 1.0 : 0.0;
+    control[2] = progress.due(wall) ? 1.0 : 0.0;
+    comm.sumAndMax(control, 0, 3);
     if (fault.atStep(comm.rank(), sim.steps()))
       throw std::runtime_error("ICEDEM_TEST_FAULT: a fault injected before step " + std::to_string(sim.steps()) +
                                " on rank " + std::to_string(comm.rank()));
-    if (!stepEngine(sim, cases, params.dt, comm)) {
+    const bool driftAhead = control[0] == 0.0 && control[1] == 0.0 && !stateReadAfter(cases, sim.steps() + 1, runSteps);
+    if (!stepEngine(sim, cases, params.dt, comm, driftAhead)) {
       out.stop = true;
       break;
     }

@@ -302,6 +302,7 @@ void Simulation::updateGhosts() {
 }
 
 Diagnostics Simulation::diagnostics(int idBegin, int idEnd) const {
+  requireSettled("diagnostics");
   Diagnostics d = computeDiagnostics(particles_, idBegin, idEnd);
   if (!distributed())
     return d;

@@ -73,6 +73,7 @@ struct SimParams {
   int decompositionAxis = 1;                      ///< MPI runs: the axis cut into one slab per rank (0 x, 1 y)
   KernelItems kernelItems = KernelItems::Auto;    ///< work items of the bond and contact kernels (no effect on results)
   ClosingItems closingItems = ClosingItems::Auto; ///< passes of the closing kernel (no effect on results)
+  bool fusedDrift = true; ///< steps that allow it do the next drift in the closing kernel (no effect on results)
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

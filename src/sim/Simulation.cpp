@@ -229,7 +229,7 @@ void Simulation::rebuildContacts(bool sort) {
   ++rebuilds_;
 }
 
-void Simulation::computeForces(double atTime, bool kick) {
+void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   const double dt = params_.dt;
   const KernelItems items = kernelItems();
   if (items == KernelItems::Fused) {
@@ -261,6 +261,7 @@ void Simulation::computeForces(double atTime, bool kick) {
   s.dt = dt;
   s.nWalls = nWalls_;
   s.kick = kick;
+  s.drift = kick && driftAhead;
   long long packed[3 * kMaxWalls + 1];
   if (closing_ == ClosingItems::Split) {
     const int columns = 3 * nWalls_ + 1, owned = particles_.nOwned;
@@ -290,7 +291,10 @@ void Simulation::computeForces(double atTime, bool kick) {
   nextDisplacement2_ = bitsDouble(packed[3 * nWalls_]);
 }
 
-void Simulation::freeze(int idBegin, int idEnd) { freezeParticles(particles_, idBegin, idEnd); }
+void Simulation::freeze(int idBegin, int idEnd) {
+  requireSettled("freeze");
+  freezeParticles(particles_, idBegin, idEnd);
+}
 
 void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) {
   externalMotion_.at(k) = true;
@@ -298,10 +302,19 @@ void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) 
   motion_.velocity[k] = velocity;
 }
 
-void Simulation::step() {
+void Simulation::requireSettled(const char *what) const {
+  if (drifted_)
+    throw std::logic_error(std::string(what) +
+                           ": the state holds the next step's drift (a step taken with driftAhead); take a step "
+                           "without it first");
+}
+
+void Simulation::step(bool driftAhead) {
   const double dt = params_.dt;
-  timers_.time("icedem::integrate_drift",
-               [&] { integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
+  if (!drifted_)
+    timers_.time("icedem::integrate_drift",
+                 [&] { integrateDrift(particles_, dt, params_.gravity, params_.driveVelocity); });
+  drifted_ = false;
   // The closing kernel of the previous step has predicted this drift's largest displacement.
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
@@ -312,12 +325,15 @@ void Simulation::step() {
   } else if (distributed()) {
     timers_.time("icedem::halo_ghosts", [&] { updateGhosts(); });
   }
-  computeForces(time_ + dt, true);
+  const bool ahead = driftAhead && params_.fusedDrift;
+  computeForces(time_ + dt, true, ahead);
+  drifted_ = ahead;
   time_ += dt;
   ++steps_;
 }
 
 void Simulation::saveState(CheckpointData &out, const std::string &prefix) const {
+  requireSettled("saveState");
   const std::string p = prefix + "/";
   out.ints[p + "sizes"] = {nGlobal_, bonds_.capacity, contacts_.capacity, nWalls_};
   if (distributed()) // gathered at rank 0 into the one-rank layout, with each particle's owner
@@ -385,6 +401,7 @@ void checkStateEntries(const CheckpointData &in, const std::string &p, long long
 } // namespace
 
 void Simulation::loadState(const CheckpointData &in, const std::string &prefix) {
+  drifted_ = false; // a checkpoint is taken between whole steps
   const std::string p = prefix + "/";
   const auto &sizes = in.i(p + "sizes");
   if (sizes.size() != 4 || sizes[0] != nGlobal_ || sizes[3] != nWalls_)
@@ -490,6 +507,7 @@ long long Simulation::deviceBytesInUse() {
 }
 
 HostParticles Simulation::hostParticles(bool fragments) const {
+  requireSettled("hostParticles");
   if (distributed())
     return hostParticlesDistributed(fragments);
   const int n = particles_.n;
@@ -531,6 +549,7 @@ HostParticles Simulation::hostParticles(bool fragments) const {
 }
 
 Simulation::ProbeState Simulation::probe(int wanted) const {
+  requireSettled("probe");
   // One kernel gathers the 9 numbers of that particle (found by id) into a small device array.
   Kokkos::View<double[9], MemSpace> packed("icedem::probe");
   const ParticleState ps = particles_;

@@ -65,12 +65,21 @@ class Simulation {
 public:
   Simulation(const SimParams &params, const Scene &scene);
 
-  /// Advances one time step.
-  void step();
+  /// Advances one time step. With `driftAhead` (and SimParams::fusedDrift), the closing kernel
+  /// also does the next step's first half kick and drift, which that step then skips: one pass
+  /// over the particles fewer, the same values bit for bit. Until a step without it, the state
+  /// holds the next step's positions and half-step velocities (drifted()), and nothing that reads
+  /// positions or velocities may be called: diagnostics, snapshots, checkpoints and freezing
+  /// throw. The wall forces, the time and the bonds are those of the step's end either way.
+  void step(bool driftAhead = false);
+  /// `steps` steps, all but the last with the next drift fused.
   void advance(long long steps) {
     for (long long k = 0; k < steps; ++k)
-      step();
+      step(k + 1 < steps);
   }
+  /// True between a step taken with driftAhead and the next step: the positions and velocities
+  /// are the next step's, after its drift.
+  bool drifted() const { return drifted_; }
 
   double time() const { return time_; }
   long long steps() const { return steps_; }
@@ -162,7 +171,9 @@ public:
 
 private:
   /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick).
-  void computeForces(double atTime, bool kick);
+  void computeForces(double atTime, bool kick, bool driftAhead = false);
+  /// Throws std::logic_error naming `what` when the state is drifted().
+  void requireSettled(const char *what) const;
 
   // MPI domain decomposition (src/sim/Distributed.cpp): slabs along one axis, a ghost layer
   // one contact range plus skin deep, migration at every contact-list rebuild.
@@ -210,6 +221,7 @@ private:
   SimParams params_;
   KernelItems items_ = KernelItems::Particle;
   ClosingItems closing_ = ClosingItems::Reduce;
+  bool drifted_ = false;            ///< the closing kernel of the last step has done this step's drift
   ClosingRows closingRows_;         ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
   ClosingPartials closingPartials_; ///< its column sums' partials, and their host copy
   ClosingPartialsHost closingPartialsHost_;
