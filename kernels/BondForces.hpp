@@ -177,8 +177,8 @@ KOKKOS_INLINE_FUNCTION void gatherBondForces(const BondState &bs, int i, Vec3 &f
   }
 }
 
-/// \brief Number of intact bond rows (each bond counts twice) (kernel "icedem::count_bonds").
-/// \brief Intact bond rows of the particles with id in [idBegin, idEnd) (each bond counts twice).
+/// \brief Intact bond rows of the particles with id in [idBegin, idEnd) (each bond counts twice;
+/// kernel "icedem::count_bonds").
 inline long long countIntactBondRows(const ParticleState &ps, const BondState &bs, int idBegin = 0,
                                      int idEnd = kAllIds) {
   const int cap = bs.capacity;
