@@ -7,7 +7,8 @@
 namespace icedem {
 
 /// \brief Half kick with the current forces, then a full drift. The second half kick is done by
-/// the closing kernel (ClosingKernel.hpp), which also predicts the displacement of this drift.
+/// the closing kernel (ClosingKernel.hpp), which also predicts the displacement of this drift,
+/// or does this half kick and drift itself (ClosingSettings::drift), and the step skips this kernel.
 inline void integrateDrift(const ParticleState &ps, double dt, const Vec3 &gravity, const Vec3 &driveVelocity) {
   Kokkos::parallel_for(
       "icedem::integrate_drift", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
