@@ -35,6 +35,10 @@ struct CaseRun {
   int firstParticle = 0, nParticles = 0, firstWall = 0;
   double shiftY = 0.0; ///< where the batch put the scene along y
   long long totalSteps = 0, recordEvery = 1, snapshotEvery = 0, stepsDone = 0;
+  /// Whether the case records its loads and health after step `step` (every recordEvery, and at its end).
+  bool recordsAfter(long long step) const { return step % recordEvery == 0 || step == totalSteps; }
+  /// Whether the case writes a snapshot after step `step`.
+  bool snapshotsAfter(long long step) const { return snapshotEvery > 0 && step % snapshotEvery == 0; }
   std::vector<int> legWalls; ///< global wall index of each leg of the structure (none: no structure)
   int loader = -1;           ///< global wall index of the bending test's loader
   Vec3 towing;

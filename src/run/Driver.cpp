@@ -40,7 +40,7 @@ bool afterStep(CaseRun &c, Simulation &sim, double dt, std::vector<CaseRun *> &s
   if (c.hasStructure())
     advanceStructure(sim, c.legWalls, *c.structure, c.towing);
   c.stepsDone = sim.steps();
-  if (sim.steps() % c.recordEvery == 0 || sim.steps() == c.totalSteps) {
+  if (c.recordsAfter(sim.steps())) {
     const Diagnostics d = sim.diagnostics(c.firstParticle, c.idEnd());
     c.failure = healthFailure(c, sim, d, dt);
     recordCase(c, sim, d);
@@ -48,7 +48,7 @@ bool afterStep(CaseRun &c, Simulation &sim, double dt, std::vector<CaseRun *> &s
     if (c.config.bending.present && c.bendingTest->failed())
       c.done = true; // the beam has failed: the curve is complete
   }
-  if (c.snapshotEvery > 0 && sim.steps() % c.snapshotEvery == 0)
+  if (c.snapshotsAfter(sim.steps()))
     snapshotsDue.push_back(&c);
   if (sim.steps() >= c.totalSteps)
     c.done = true;
@@ -81,7 +81,7 @@ bool stateReadAfter(const CaseList &cases, long long step, long long runSteps) {
   for (const auto &c : cases) {
     if (c->done)
       continue;
-    if (step % c->recordEvery == 0 || step >= c->totalSteps || (c->snapshotEvery > 0 && step % c->snapshotEvery == 0))
+    if (c->recordsAfter(step) || c->snapshotsAfter(step) || step >= c->totalSteps)
       return true;
   }
   return false;
