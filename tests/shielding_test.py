@@ -7,6 +7,8 @@ leg2 meets it at 0.875 s (a front leg too: within 1 s) and carries 0.8 of it; le
 meets it at 10.5 s and carries 0.25 of it. Over a 10 s window every factor is exact: leg3's mean
 over the single leg's is 0.25 and over the front legs' mean (0.9 of the single) 0.25 / 0.9.
 Without the single leg's records, the factor takes its whole-run mean (diluted by the run's end).
+Every leg is pressed down by half its horizontal load (Fz = -Fx / 2), and the summaries give the
+means' sizes with their signs apart, as icedem's do: the vertical factors are the horizontal ones.
 
     shielding_test.py TOOLS_DIR
 """
@@ -65,16 +67,17 @@ def main():
     single = series(t, 1.0, 1.0, end=21.0)
     write_run(os.path.join(tmp, "single"),
               {"case": "single", "simulated_time_s": 30.0, "F0_N": 5000.0, "mean_N": float(single.mean()),
-               "mean_N_z": 0.0},
-              {"time_s": t, "structure_Fx_N": single, "structure_Fz_N": 0.0 * single})
+               "mean_N_z": float(0.5 * single.mean()), "load_sign": 1, "load_sign_z": -1},
+              {"time_s": t, "structure_Fx_N": single, "structure_Fz_N": -0.5 * single})
     legs = {"leg1": (0.5, 1.0), "leg2": (0.875, 0.8), "leg3": (10.5, 0.25)}
     cols = {"time_s": t}
     for name, (start, scale) in legs.items():
         cols[name + "_Fx_N"] = series(t, start, scale)
-        cols[name + "_Fz_N"] = 0.0 * t
+        cols[name + "_Fz_N"] = -0.5 * cols[name + "_Fx_N"]
     total = sum(cols[n + "_Fx_N"] for n in legs)
     write_run(os.path.join(tmp, "jacket"),
               {"case": "jacket", "simulated_time_s": 30.0, "F0_N": float(total.max()), "mean_N": float(total.mean()),
+               "mean_N_z": float(0.5 * total.mean()), "load_sign": 1, "load_sign_z": -1,
                "legs": {n: {"offset_m": [0.0, 0.0]} for n in legs}},
               cols)
 
@@ -90,6 +93,9 @@ def main():
     close(r["leg3"]["mean_N_front"], 0.25 / 0.9, "leg3 mean / front legs")
     window_mean = 1000.0 + 4000.0 / (10.0 / DT)  # the single leg's over its window: one peak in 10 s
     close(r["jacket"]["mean_N_single"], total.mean() / (3 * window_mean), "jacket mean / 3 singles")
+    close(r["leg3"]["mean_N_z_single"], 0.25, "leg3 vertical mean / single")
+    close(r["leg3"]["mean_N_z_front"], 0.25 / 0.9, "leg3 vertical mean / front legs")
+    close(r["jacket"]["mean_N_z_single"], total.mean() / (3 * window_mean), "jacket vertical mean / 3 singles")
 
     # A table of a whole-run reference worked again against the windowed single leg: the same
     # factors as from the records.
@@ -104,7 +110,7 @@ def main():
     run(tool, out_whole, os.path.join(tmp, "single"), "--window", "10", "--csv", out_again)
     again = rows_of(out_again)
     for leg in ("leg1", "leg2", "leg3", "jacket"):
-        for s in ("F0_N_single", "mean_N_single"):
+        for s in ("F0_N_single", "mean_N_single", "mean_N_z_single"):
             close(again[leg][s], float(r[leg][s]), f"{leg} {s} from the table")
         close(again[leg]["F0_N"], float(r[leg]["F0_N"]), f"{leg} F0 kept")
 
@@ -114,8 +120,12 @@ def main():
     text = run(tool, os.path.join(tmp, "jacket"), os.path.join(tmp, "single"), "--window", "10", "--csv", out2)
     if "whole run" not in text:
         sys.exit("the whole-run reference is not named as such:\n" + text)
-    close(rows_of(out2)["leg3"]["mean_N_single"], 0.25 * window_mean / single.mean(),
-          "leg3 mean / whole-run single")
+    whole = rows_of(out2)
+    close(whole["leg3"]["mean_N_single"], 0.25 * window_mean / single.mean(), "leg3 mean / whole-run single")
+    close(whole["leg3"]["mean_N_z_single"], 0.25 * window_mean / single.mean(),
+          "leg3 vertical mean / whole-run single")
+    close(whole["jacket"]["mean_N_z_single"], total.mean() / (3 * single.mean()),
+          "jacket vertical mean / 3 whole-run singles")
     print("shielding: windowed factors exact on the synthetic jacket")
 
 

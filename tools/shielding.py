@@ -9,7 +9,8 @@ JACKET_RUN and SINGLE_RUN are run folders (or their summary.json). The ice meets
 different times, so each leg is measured over its own window: from its first ice (the first 1 ms
 load along x above 1% of the run's largest) for W seconds (default 25, the span every jacket4 case
 gives its last leg). Over that window, from loads.h5: F0 (the largest 1 ms load along x) and the
-mean along x and z. Each is divided by
+mean along x and z (signed, as the records give them; a summary's means are signed by its load_sign
+and load_sign_z). Each is divided by
 
   - the single leg's over its own first W seconds of ice, when its loads.h5 is there; otherwise by
     the single leg's whole-run statistic from its summary.json (marked "whole run": a mean over a
@@ -74,6 +75,14 @@ def ratio(a, b):
     return a / b if b else float("nan")
 
 
+def from_summary(stats):
+    """F0 and the signed means from a summary's statistics (a summary gives each mean as its
+    size along `load_sign` / `load_sign_z`; the records' windows give them signed)."""
+    return {"F0_N": stats.get("F0_N", float("nan")),
+            "mean_N": stats.get("mean_N", float("nan")) * stats.get("load_sign", 1),
+            "mean_N_z": stats.get("mean_N_z", float("nan")) * stats.get("load_sign_z", 1)}
+
+
 def single_reference(single, single_loads, window):
     """The single leg's F0 and means: over its own first window of ice when its records are there,
     else its whole-run statistics; and which of the two."""
@@ -84,7 +93,7 @@ def single_reference(single, single_loads, window):
             ref = windowed(t, fx, r.get("structure_Fz_N"), window, ICE_FRACTION * np.abs(fx).max())
             if ref is not None:
                 return ref, f"first {window:g} s of ice"
-    return {s: single.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}, "whole run"
+    return from_summary(single), "whole run"
 
 
 def write_table(out, rows):
@@ -167,8 +176,7 @@ def main(argv):
     else:
         for n in names:
             leg = jacket["legs"][n]
-            rows.append({"leg": n, "first_ice_s": float("nan"), "window_s": float("nan"),
-                         **{s: leg.get(s, float("nan")) for s in ("F0_N", "mean_N", "mean_N_z")}})
+            rows.append({"leg": n, "first_ice_s": float("nan"), "window_s": float("nan"), **from_summary(leg)})
         leg_kind = "whole run"
     t_first = min((r["first_ice_s"] for r in rows if np.isfinite(r["first_ice_s"])), default=float("nan"))
     front = [r for r in rows if np.isfinite(r["first_ice_s"]) and r["first_ice_s"] <= t_first + FRONT_WITHIN_S]
@@ -179,8 +187,8 @@ def main(argv):
             r[s + "_front"] = ratio(r[s], np.mean([f[s] for f in front])) if front else float("nan")
     n = len(rows)
     total = {"leg": "jacket", "offset_m": "", "first_ice_s": t_first, "window_s": jacket.get("simulated_time_s", 0.0)}
-    for s in ("F0_N", "mean_N", "mean_N_z"):
-        total[s] = jacket.get(s, float("nan"))
+    for s, v in from_summary(jacket).items():
+        total[s] = v
         total[s + "_single"] = ratio(total[s], n * ref.get(s, float("nan")))  # against n single legs
         total[s + "_front"] = float("nan")
     rows.append(total)
