@@ -9,8 +9,10 @@
 #include <cstdlib>
 #include <csignal>
 #include <filesystem>
+#include <regex>
 #include <string>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -43,6 +45,18 @@ int expectSameState(const fs::path &fileA, const fs::path &fileB) {
   EXPECT_EQ(a.d("case0/structure_v"), b.d("case0/structure_v"));
   return compared;
 }
+/// One entry of a summary's "segments": its first and last step and its wall time.
+struct Segment {
+  double first, last, wall;
+};
+
+std::vector<Segment> segmentsOf(const std::string &json) {
+  std::vector<Segment> out;
+  const std::regex re("\"first_step\": ([0-9]+), \"last_step\": ([0-9]+), \"wall_time_s\": ([-+0-9.eE]+)");
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), re); it != std::sregex_iterator(); ++it)
+    out.push_back({std::stod((*it)[1]), std::stod((*it)[2]), std::stod((*it)[3])});
+  return out;
+}
 } // namespace
 
 TEST(Restart, SplitRunIsBitIdentical) {
@@ -60,6 +74,17 @@ TEST(Restart, SplitRunIsBitIdentical) {
   const std::string s = readFile(out / "split" / "summary.json");
   EXPECT_EQ(jsonNumber(s, "steps"), jsonNumber(readFile(out / "whole" / "summary.json"), "steps"));
   EXPECT_LT(jsonNumber(s, "bonds_intact"), jsonNumber(s, "bonds_initial"));
+  // The summary lists both parts of the split run, one after the other, their wall times adding
+  // up to the run's; the run in one go has one part.
+  const auto parts = segmentsOf(s), whole = segmentsOf(readFile(out / "whole" / "summary.json"));
+  ASSERT_EQ(parts.size(), 2u);
+  ASSERT_EQ(whole.size(), 1u);
+  EXPECT_EQ(parts[0].first, 0.0);
+  EXPECT_GT(parts[0].last, 0.0);
+  EXPECT_EQ(parts[1].first, parts[0].last);
+  EXPECT_EQ(parts[1].last, jsonNumber(s, "steps"));
+  EXPECT_EQ(whole[0].last, jsonNumber(s, "steps"));
+  EXPECT_NEAR(parts[0].wall + parts[1].wall, jsonNumber(s, "wall_time_s"), 1e-6 * jsonNumber(s, "wall_time_s"));
   std::printf("restart: %d engine arrays equal bit for bit after %g steps\n", compared, jsonNumber(s, "steps"));
   fs::remove_all(out);
 }
@@ -98,6 +123,38 @@ TEST(Restart, SigtermWritesACheckpointAndTheRunContinues) {
   const std::string done = readFile(out / "summary.json");
   EXPECT_NE(done.find("\"completed\""), std::string::npos);
   EXPECT_GT(jsonNumber(done, "steps"), stepsAtStop);
+  fs::remove_all(out);
+}
+
+// A checkpoint whose segments disagree in number is refused with its reason; one of an earlier
+// version, without segments, continues, and the summary lists the one part it saw.
+TEST(Restart, SegmentsOfTheCheckpointAreCheckedAndMayBeAbsent) {
+  const fs::path out = fs::temp_directory_path() / ("icedem_segments_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  ASSERT_TRUE(runQuiet(sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink + " --set run.end_time=0.002", out));
+  const fs::path file = out / "checkpoint.h5";
+  const icedem::CheckpointData good = icedem::readCheckpoint(file.string());
+  ASSERT_EQ(good.i("run/segment_steps").size(), 2u);
+  const long long stepsAtCheckpoint = good.i("run/segment_steps")[1];
+  icedem::CheckpointData bad = good;
+  bad.ints["run/segment_steps"].push_back(7);
+  icedem::writeCheckpoint(file.string(), bad);
+  const std::string restart = icedemBinary() + " run --restart " + out.string() + " --set run.end_time=0.004 -q > " +
+                              (out / "err.txt").string() + " 2>&1";
+  EXPECT_EQ(WEXITSTATUS(std::system(restart.c_str())), 2);
+  EXPECT_NE(readFile(out / "err.txt").find("segments disagree in number"), std::string::npos)
+      << readFile(out / "err.txt");
+  icedem::CheckpointData earlier = good;
+  for (const char *name : {"run/segment_steps", "run/segment_threads_ranks"})
+    earlier.ints.erase(name);
+  earlier.doubles.erase("run/segment_wall_s");
+  earlier.strings.erase("run/segment_backends");
+  icedem::writeCheckpoint(file.string(), earlier);
+  ASSERT_EQ(WEXITSTATUS(std::system(restart.c_str())), 0) << readFile(out / "err.txt");
+  const auto parts = segmentsOf(readFile(out / "summary.json"));
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_EQ(parts[0].first, double(stepsAtCheckpoint));
+  EXPECT_GT(parts[0].last, parts[0].first);
   fs::remove_all(out);
 }
 

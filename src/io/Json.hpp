@@ -25,6 +25,13 @@ public:
   JsonObject &add(const std::string &key, const std::string &v) { return raw(key, quote(v)); }
   JsonObject &add(const std::string &key, const char *v) { return raw(key, quote(v)); }
   JsonObject &add(const std::string &key, const JsonObject &v) { return raw(key, v.str(2)); }
+  /// An array of objects, each on one line.
+  JsonObject &add(const std::string &key, const std::vector<JsonObject> &v) {
+    std::string out = "[";
+    for (size_t k = 0; k < v.size(); ++k)
+      out += std::string(k ? "," : "") + "\n    " + v[k].line();
+    return raw(key, out + (v.empty() ? "]" : "\n  ]"));
+  }
   JsonObject &raw(const std::string &key, const std::string &json) {
     items_.emplace_back(key, json);
     return *this;
@@ -34,6 +41,13 @@ public:
     for (size_t k = 0; k < items_.size(); ++k)
       out += pad + quote(items_[k].first) + ": " + items_[k].second + (k + 1 < items_.size() ? ",\n" : "\n");
     return out + std::string(indent, ' ') + "}";
+  }
+  /// The object on one line: {"key": value, ...}.
+  std::string line() const {
+    std::string out = "{";
+    for (size_t k = 0; k < items_.size(); ++k)
+      out += (k ? ", " : "") + quote(items_[k].first) + ": " + items_[k].second;
+    return out + "}";
   }
   static std::string number(double v) {
     if (!std::isfinite(v))

@@ -34,11 +34,11 @@ int runCases(CaseList &cases, const CheckpointData *checkpoint, const fs::path &
   for (auto &c : cases)
     if (c->hasStructure())
       placeStructure(sim, c->legWalls, *c->structure, c->towing);
-  double wallBefore = 0.0; // wall time of the earlier parts of the run
-  if (checkpoint) {        // the engine and every case exactly as they were at the checkpoint
+  RunHistory history; // the wall time and the segments of the earlier parts of the run
+  if (checkpoint) {   // the engine and every case exactly as they were at the checkpoint
     if (const int agreed = runStage(comm, [&] {
           try {
-            wallBefore = restoreRun(sim, *checkpoint, cases, cases.size() > 1);
+            history = restoreRun(sim, *checkpoint, cases, cases.size() > 1);
           } catch (const std::exception &e) { // a damaged entry: runtime_error, or out_of_range
             throw ConfigError((root / "checkpoint.h5").string() + ": " + e.what());
           }
@@ -52,7 +52,14 @@ int runCases(CaseList &cases, const CheckpointData *checkpoint, const fs::path &
         due.push_back(c.get());
     writeSnapshots(sim, due, writer);
   }
-  auto save = [&](double wall) { saveRun(sim, cases, wallBefore + wall, writer, root); };
+  // This part of the run as the last segment, up to the current step and `wall` seconds.
+  const long long firstStep = sim.steps();
+  auto segments = [&](double wall) {
+    std::vector<RunSegment> all = history.segments;
+    all.push_back(RunSegment{backendName(), backendThreads(), comm.size(), firstStep, sim.steps(), wall});
+    return all;
+  };
+  auto save = [&](double wall) { saveRun(sim, cases, history.wallBefore + wall, segments(wall), writer, root); };
   const StepLoopOutcome loop =
       stepCases(sim, cases, params, options, comm, fault, processStart, checkpoint != nullptr, save);
   bool anyFailure = false;
@@ -60,7 +67,7 @@ int runCases(CaseList &cases, const CheckpointData *checkpoint, const fs::path &
     anyFailure = anyFailure || !c->failure.empty();
   if (!anyFailure && (loop.interrupted || cases[0]->config.run.checkpointInterval > 0))
     save(loop.wall);
-  const int status = writeSummaries(cases, sim, loop, wallBefore, root, comm);
+  const int status = writeSummaries(cases, sim, loop, history.wallBefore, segments(loop.wall), root, comm);
   if (writer && (sim.haloChecks().first > 0 || sim.haloChecks().second > 0))
     std::fprintf(stderr, "icedem: halo check: %lld rebuilds and %lld ghost updates verified on %d ranks\n",
                  sim.haloChecks().first, sim.haloChecks().second, comm.size());

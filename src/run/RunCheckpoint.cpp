@@ -4,14 +4,71 @@
 
 #include <Eigen/Dense>
 
+#include <stdexcept>
+#include <string>
+
 namespace icedem {
 
-void saveRun(const Simulation &sim, const std::vector<std::unique_ptr<CaseRun>> &cases, double wallTime, bool writer,
-             const fs::path &root) {
+namespace {
+
+/// The segments as flat entries: run/segment_backends (names apart by spaces),
+/// run/segment_threads_ranks and run/segment_steps (pairs), run/segment_wall_s.
+void putSegments(CheckpointData &cp, const std::vector<RunSegment> &segments) {
+  std::string names;
+  std::vector<long long> threadsRanks, steps;
+  std::vector<double> walls;
+  for (const RunSegment &g : segments) {
+    names += (names.empty() ? "" : " ") + g.backend;
+    threadsRanks.insert(threadsRanks.end(), {g.threads, g.ranks});
+    steps.insert(steps.end(), {g.firstStep, g.lastStep});
+    walls.push_back(g.wall);
+  }
+  cp.strings["run/segment_backends"] = names;
+  cp.ints["run/segment_threads_ranks"] = threadsRanks;
+  cp.ints["run/segment_steps"] = steps;
+  cp.doubles["run/segment_wall_s"] = walls;
+}
+
+std::vector<RunSegment> takeSegments(const CheckpointData &cp) {
+  std::vector<RunSegment> segments;
+  if (!cp.doubles.count("run/segment_wall_s")) // (absent from earlier checkpoints)
+    return segments;
+  const auto &walls = cp.d("run/segment_wall_s");
+  const auto &threadsRanks = cp.i("run/segment_threads_ranks");
+  const auto &steps = cp.i("run/segment_steps");
+  std::vector<std::string> names;
+  std::string name;
+  for (char ch : cp.s("run/segment_backends") + " ")
+    if (ch != ' ')
+      name += ch;
+    else if (!name.empty()) {
+      names.push_back(name);
+      name.clear();
+    }
+  const size_t n = walls.size();
+  if (names.size() != n || threadsRanks.size() != 2 * n || steps.size() != 2 * n)
+    throw std::runtime_error("the run's segments disagree in number (" + std::to_string(n) + " wall times, " +
+                             std::to_string(names.size()) + " backends, " + std::to_string(steps.size()) +
+                             " step bounds)");
+  for (size_t k = 0; k < n; ++k) {
+    RunSegment g{names[k],     int(threadsRanks[2 * k]), int(threadsRanks[2 * k + 1]),
+                 steps[2 * k], steps[2 * k + 1],         walls[k]};
+    if (g.lastStep < g.firstStep || (k > 0 && g.firstStep != segments.back().lastStep))
+      throw std::runtime_error("the run's segment " + std::to_string(k) + " does not follow the one before");
+    segments.push_back(g);
+  }
+  return segments;
+}
+
+} // namespace
+
+void saveRun(const Simulation &sim, const std::vector<std::unique_ptr<CaseRun>> &cases, double wallTime,
+             const std::vector<RunSegment> &segments, bool writer, const fs::path &root) {
   CheckpointData cp;
   cp.strings["run/format"] = kCheckpointFormat;
   cp.strings["run/backend"] = backendName();
   cp.doubles["run/wall_time_s"] = {wallTime};
+  putSegments(cp, segments);
   cp.ints["run/cases"] = {(long long)cases.size()};
   sim.saveState(cp, "engine");
   for (size_t k = 0; k < cases.size(); ++k) {
@@ -50,8 +107,8 @@ void saveRun(const Simulation &sim, const std::vector<std::unique_ptr<CaseRun>> 
     writeCheckpoint((root / "checkpoint.h5").string(), cp);
 }
 
-double restoreRun(Simulation &sim, const CheckpointData &checkpoint, std::vector<std::unique_ptr<CaseRun>> &cases,
-                  bool batch) {
+RunHistory restoreRun(Simulation &sim, const CheckpointData &checkpoint, std::vector<std::unique_ptr<CaseRun>> &cases,
+                      bool batch) {
   sim.loadState(checkpoint, "engine");
   for (size_t k = 0; k < cases.size(); ++k) {
     CaseRun &c = *cases[k];
@@ -86,7 +143,11 @@ double restoreRun(Simulation &sim, const CheckpointData &checkpoint, std::vector
     if (c.done && batch)
       sim.freeze(c.firstParticle, c.idEnd()); // (a checkpoint of an earlier version holds it unfrozen)
   }
-  return checkpoint.scalar("run/wall_time_s");
+  RunHistory history{checkpoint.scalar("run/wall_time_s"), takeSegments(checkpoint)};
+  if (!history.segments.empty() && history.segments.back().lastStep != sim.steps())
+    throw std::runtime_error("the run's last segment ends at step " + std::to_string(history.segments.back().lastStep) +
+                             ", the engine's state at step " + std::to_string(sim.steps()));
+  return history;
 }
 
 } // namespace icedem

@@ -50,12 +50,21 @@ namespace {
 struct RunFigures {
   double wallTime = 0.0, rate = 0.0, stateBytesPerParticle = 0.0, deviceBytesInUse = -1.0;
   JsonObject kernels;
+  std::vector<JsonObject> segments;
   std::string batchNames;
 };
 
 RunFigures runFigures(const CaseList &cases, const Simulation &sim, const StepLoopOutcome &loop, double wallBefore,
-                      const Comm &comm) {
+                      const std::vector<RunSegment> &segments, const Comm &comm) {
   RunFigures r;
+  for (const RunSegment &g : segments)
+    r.segments.push_back(JsonObject()
+                             .add("backend", g.backend)
+                             .add("threads", g.threads)
+                             .add("ranks", g.ranks)
+                             .add("first_step", g.firstStep)
+                             .add("last_step", g.lastStep)
+                             .add("wall_time_s", g.wall));
   for (const auto &[label, seconds] : sim.timers().seconds())
     r.kernels.add(label, seconds);
   r.wallTime = wallBefore + loop.wall;
@@ -155,6 +164,7 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
       .add("simulated_time_s", double(steps) * dt)
       .add("wall_time_s", run.wallTime)
       .add("particle_steps_per_s", run.rate)
+      .add("segments", run.segments)
       .add("contact_rebuilds", sim.contactRebuilds())
       .add("sorts", sim.sorts())
       .add("state_bytes_per_particle", run.stateBytesPerParticle)
@@ -174,9 +184,9 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
 } // namespace
 
 int writeSummaries(CaseList &cases, const Simulation &sim, const StepLoopOutcome &loop, double wallBefore,
-                   const fs::path &root, const Comm &comm) {
+                   const std::vector<RunSegment> &segments, const fs::path &root, const Comm &comm) {
   const bool writer = comm.root();
-  const RunFigures run = runFigures(cases, sim, loop, wallBefore, comm);
+  const RunFigures run = runFigures(cases, sim, loop, wallBefore, segments, comm);
   int status = kExitOk;
   for (auto &c : cases) {
     c->loads.close();

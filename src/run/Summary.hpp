@@ -5,6 +5,7 @@
 #include "../config/CaseConfig.hpp"
 #include "../io/Json.hpp"
 #include "Driver.hpp"
+#include "RunCheckpoint.hpp"
 
 #include <string>
 
@@ -25,8 +26,9 @@ void addLoadStatistics(JsonObject &summary, const LoadStatistics &s, const std::
 
 /// Writes every case's summary.json (rank 0) after the step loop, prints why a case stopped, and
 /// returns the run's exit status: unstable if a case is, interrupted if the loop was, else ok.
-/// `wallBefore` is the wall time of the run's earlier parts (before a restart).
+/// `wallBefore` is the wall time of the run's earlier parts (before a restart), `segments` every
+/// part of the run, this one last.
 int writeSummaries(CaseList &cases, const Simulation &sim, const StepLoopOutcome &loop, double wallBefore,
-                   const fs::path &root, const Comm &comm);
+                   const std::vector<RunSegment> &segments, const fs::path &root, const Comm &comm);
 
 } // namespace icedem
