@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
+#include <random>
 
 using namespace icedem;
 using namespace icedem::test;
@@ -158,4 +160,65 @@ TEST(Cantilever, TipDeflectionMatchesEulerBernoulli) {
               100.0 * (tip / expected - 1.0), sim.steps());
   EXPECT_NEAR(tip, expected, 0.05 * expected);
   EXPECT_EQ(sim.intactBonds(), N);
+}
+
+namespace {
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool sameBits(const Vec3 &a, const Vec3 &b) { return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.z, b.z); }
+} // namespace
+
+// The constants of a bond between two like particles, worked out once for the law, give what the
+// bond's own evaluation gives, bit for bit, with damping on; a pair of other particles takes its
+// own. Random kinematics, incremental state and rest lengths over many draws.
+TEST(BondConstants, CommonParticleGivesTheBondsOwnBits) {
+  BondLaw plain;
+  plain.modulus = 1.0345e9;
+  plain.ksRatio = 0.5;
+  plain.lambda = 1.0;
+  plain.sigmaB = 0.6e6;
+  plain.tauB = 0.8e6;
+  plain.zeta = 0.0335;
+  const double r = 0.016, rho = 920.0;
+  SceneParticle like;
+  like.radius = r;
+  like.density = rho;
+  const BondLaw common = withCommonParticle(plain, r, like.mass(), like.inertia());
+  ASSERT_TRUE(common.hasCommon);
+  SceneParticle other = like;
+  other.radius = 0.7 * r;
+  std::mt19937_64 rng(20261221);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double scale) { return Vec3{scale * u(rng), scale * u(rng), scale * u(rng)}; };
+  for (int k = 0; k < 2000; ++k) {
+    const bool alike = k % 2 == 0;
+    const SceneParticle &b = alike ? like : other;
+    BondPair p;
+    p.xa = vec(0.5);
+    p.xb = p.xa + Vec3{r + b.radius, 0.0, 0.0} + vec(1e-4);
+    p.va = vec(0.4);
+    p.vb = vec(0.4);
+    p.wa = vec(3.0);
+    p.wb = vec(3.0);
+    p.ra = like.radius;
+    p.rb = b.radius;
+    p.ma = like.mass();
+    p.mb = b.mass();
+    p.Ia = like.inertia();
+    p.Ib = b.inertia();
+    BondIncrement old;
+    old.shear = vec(20.0);
+    old.bending = vec(0.2);
+    old.twist = 0.1 * u(rng);
+    const double L0 = r + b.radius + 1e-5 * u(rng), dt = 6e-6;
+    const BondForce x = evaluateBond(plain, p, L0, old, dt), y = evaluateBond(common, p, L0, old, dt);
+    ASSERT_TRUE(sameBits(x.forceOnA, y.forceOnA) && sameBits(x.torqueOnA, y.torqueOnA) &&
+                sameBits(x.torqueOnB, y.torqueOnB) && sameBits(x.state.shear, y.state.shear) &&
+                sameBits(x.state.bending, y.state.bending) && sameBits(x.state.twist, y.state.twist) &&
+                sameBits(x.sigma, y.sigma) && sameBits(x.tau, y.tau) && x.broken == y.broken)
+        << "draw " << k << (alike ? " (like particles)" : " (unlike particles)");
+  }
+  // The law's constants are those of a bond between two like particles.
+  const BondConstants c = bondConstants(plain, r, r, like.mass(), like.mass(), like.inertia(), like.inertia());
+  EXPECT_TRUE(sameBits(c.kN, common.common.kN) && sameBits(c.cT, common.common.cT) &&
+              sameBits(c.rOverI, common.common.rOverI));
 }

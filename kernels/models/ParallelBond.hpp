@@ -4,6 +4,14 @@
 
 namespace icedem {
 
+/// \brief The stiffnesses, damping coefficients and stress factors of one bond (from its two
+/// particles' radii, masses and inertias and the law).
+struct BondConstants {
+  double kN, kS, kB, kT; ///< normal, shear, bending and twisting stiffness
+  double cN, cS, cB, cT; ///< their viscous coefficients (0 without damping)
+  double invA, rOverI;   ///< 1 / A and R / I of the section
+};
+
 /// \brief Constants of the parallel-bond law.
 struct BondLaw {
   double kn = 0.0;      ///< particle normal stiffness [N/m]: kn_bar = kn / A (used when modulus == 0)
@@ -19,6 +27,12 @@ struct BondLaw {
   /// Eq. 3 as printed, |F_n| / A (true: compression fails a bond as tension does), or the signed
   /// F_n / A of Potyondy & Cundall, tension positive (false).
   bool absoluteNormal = false;
+  /// The particle that most bonds join (radius, mass, inertia; set by the engine) and the
+  /// constants of a bond between two of them, worked out once with the expressions
+  /// bondConstants uses, so a bond between two such particles takes them as they are.
+  bool hasCommon = false;
+  double commonRadius = 0.0, commonMass = 0.0, commonInertia = 0.0;
+  BondConstants common{};
 };
 
 /// \brief Cross-section of one bond.
@@ -36,6 +50,41 @@ KOKKOS_INLINE_FUNCTION BondSection bondSection(const BondLaw &law, double ri, do
   s.knBar = law.modulus > 0.0 ? law.modulus / (ri + rj) : law.kn / s.A;
   s.ksBar = law.ksRatio * s.knBar;
   return s;
+}
+
+/// \brief The constants of a bond between particles a and b.
+KOKKOS_INLINE_FUNCTION BondConstants bondConstants(const BondLaw &law, double ra, double rb, double ma, double mb,
+                                                   double Ia, double Ib) {
+  const BondSection s = bondSection(law, ra, rb);
+  BondConstants c;
+  c.kN = s.knBar * s.A;
+  c.kS = law.ksRatio * c.kN;
+  c.kB = s.knBar * s.I;
+  c.kT = 2.0 * law.ksRatio * c.kB; // J = 2 I
+  c.cN = c.cS = c.cB = c.cT = 0.0;
+  if (law.zeta > 0.0) {
+    // Viscous damping of every mode: c = 2 zeta sqrt(m_eff k), C_s / C_n = sqrt(K_s / K_n).
+    const double rootRatio = sqrtd(law.ksRatio);
+    c.cN = 2.0 * law.zeta * sqrtd(ma * mb / (ma + mb) * c.kN);
+    c.cB = 2.0 * law.zeta * sqrtd(Ia * Ib / (Ia + Ib) * c.kB);
+    c.cS = c.cN * rootRatio;
+    c.cT = c.cB * 1.4142135623730951 * rootRatio;
+  }
+  // sigma = F_n / A + |M_s| R / I, tau = |F_s| / A + |M_n| R / J, with R / I = 4 / (A R).
+  c.invA = 1.0 / s.A;
+  c.rOverI = 4.0 * c.invA / s.R;
+  return c;
+}
+
+/// \brief The law with the constants of a bond between two particles of radius r, mass m and
+/// inertia I worked out once (host code).
+inline BondLaw withCommonParticle(BondLaw law, double r, double m, double I) {
+  law.hasCommon = true;
+  law.commonRadius = r;
+  law.commonMass = m;
+  law.commonInertia = I;
+  law.common = bondConstants(law, r, r, m, m, I, I);
+  return law;
 }
 
 /// \brief Incremental bond state, stored in the canonical frame (as acting on operand a).
@@ -64,7 +113,9 @@ struct BondPair {
 KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair &p, double L0,
                                               const BondIncrement &old, double dt) {
   BondForce out;
-  const BondSection s = bondSection(law, p.ra, p.rb);
+  const bool common = law.hasCommon && p.ra == law.commonRadius && p.rb == law.commonRadius && p.ma == law.commonMass &&
+                      p.mb == law.commonMass && p.Ia == law.commonInertia && p.Ib == law.commonInertia;
+  const BondConstants c = common ? law.common : bondConstants(law, p.ra, p.rb, p.ma, p.mb, p.Ia, p.Ib);
   const Vec3 d = p.xb - p.xa;
   const double L = norm(d);
   const Vec3 n = (1.0 / L) * d;
@@ -78,35 +129,26 @@ KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair
   const double wn = dot(wRel, n);
   const Vec3 ws = wRel - wn * n;
 
-  const double kN = s.knBar * s.A, kS = law.ksRatio * kN;
-  const double kB = s.knBar * s.I, kT = 2.0 * law.ksRatio * kB; // J = 2 I
-
   // Old increments follow the bond: tilt with its normal, turn with the pair's mean spin about it.
   const double spin = 0.5 * dot(p.wa + p.wb, n) * dt;
   BondIncrement st;
-  st.shear = followPair(old.shear, n, spin) + (kS * dt) * vt;
-  st.bending = followPair(old.bending, n, spin) + (kB * dt) * ws;
-  st.twist = old.twist + kT * dt * wn;
+  st.shear = followPair(old.shear, n, spin) + (c.kS * dt) * vt;
+  st.bending = followPair(old.bending, n, spin) + (c.kB * dt) * ws;
+  st.twist = old.twist + c.kT * dt * wn;
 
-  double fn = kN * (L - L0); // tension positive
+  double fn = c.kN * (L - L0); // tension positive
   Vec3 fs = st.shear, mb = st.bending;
   double mt = st.twist;
   const double fnElastic = fn, mtElastic = mt;
   const Vec3 fsElastic = fs, mbElastic = mb;
-  if (law.zeta > 0.0) {
-    // Viscous damping of every mode: c = 2 zeta sqrt(m_eff k), C_s / C_n = sqrt(K_s / K_n).
-    const double cN = 2.0 * law.zeta * sqrtd(p.ma * p.mb / (p.ma + p.mb) * kN);
-    const double cB = 2.0 * law.zeta * sqrtd(p.Ia * p.Ib / (p.Ia + p.Ib) * kB);
-    const double rootRatio = sqrtd(law.ksRatio);
-    fn += cN * vn;
-    fs += (cN * rootRatio) * vt;
-    mt += cB * 1.4142135623730951 * rootRatio * wn;
-    mb += cB * ws;
+  if (law.zeta > 0.0) { // the viscous part of every mode
+    fn += c.cN * vn;
+    fs += c.cS * vt;
+    mt += c.cT * wn;
+    mb += c.cB * ws;
   }
 
-  // sigma = F_n / A + |M_s| R / I, tau = |F_s| / A + |M_n| R / J, with R / I = 4 / (A R).
-  const double invA = 1.0 / s.A;
-  const double rOverI = 4.0 * invA / s.R;
+  const double invA = c.invA, rOverI = c.rOverI;
   const double fnTest = law.elasticBreak ? fnElastic : fn, mtTest = law.elasticBreak ? mtElastic : mt;
   const Vec3 fsTest = law.elasticBreak ? fsElastic : fs, mbTest = law.elasticBreak ? mbElastic : mb;
   out.sigma = (law.absoluteNormal ? fabsd(fnTest) : fnTest) * invA + norm(mbTest) * rOverI;

@@ -130,7 +130,7 @@ void Simulation::distributeScene(const Scene &scene, const std::vector<int> &row
     const auto &p = scene.particles[owned[k]];
     rec.insert(rec.end(), empty.begin(), empty.end());
     double *r = rec.data() + k * len;
-    const double m = p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
+    const double m = p.mass();
     auto put = [&](const RecordField &field, const Vec3 &a) {
       r[field.at(0, 0)] = a.x;
       r[field.at(0, 1)] = a.y;
@@ -142,7 +142,7 @@ void Simulation::distributeScene(const Scene &scene, const std::vector<int> &row
     put(XRef, p.x);
     r[Radius.at()] = p.radius;
     r[Mass.at()] = m;
-    r[Inertia.at()] = 0.4 * m * p.radius * p.radius;
+    r[Inertia.at()] = p.inertia();
     r[Id.at()] = owned[k];
     r[Flags.at()] = p.flag;
   }

@@ -17,6 +17,9 @@ struct SceneParticle {
   Vec3 x, v, w;
   double radius = 0.0, density = 0.0;
   int flag = kFree;
+  /// A solid sphere's mass and moment of inertia, as the engine stores them.
+  double mass() const { return density * 4.0 / 3.0 * M_PI * radius * radius * radius; }
+  double inertia() const { return 0.4 * mass() * radius * radius; }
 };
 
 /// \brief A bond between particles i and j (scene indices); rest length = initial distance.

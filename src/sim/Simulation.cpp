@@ -27,7 +27,7 @@ TimeStepBound stableTimeStep(const SimParams &params, const Scene &scene) {
   for (const auto &p : scene.particles) {
     rMin = std::min(rMin, p.radius);
     rMax = std::max(rMax, p.radius);
-    mMin = std::min(mMin, p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius);
+    mMin = std::min(mMin, p.mass());
   }
   auto effective = [](double kn, double ks) { return std::max(kn, 2.5 * ks); };
   double k = 0.0;
@@ -72,6 +72,12 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
     ++rowCount[b.j];
   }
   bondsInitial_ = (long long)scene.bonds.size();
+  // A sheet's particles are alike: the constants of a bond between two like its first bonded
+  // particle are worked out once (the same bits as per bond).
+  if (!scene.bonds.empty()) {
+    const SceneParticle &p = scene.particles[size_t(scene.bonds[0].i)];
+    params_.bond = withCommonParticle(params_.bond, p.radius, p.mass(), p.inertia());
+  }
   nWalls_ = int(scene.walls.size());
   if (nWalls_ > kMaxWalls)
     throw std::invalid_argument("Simulation: at most " + std::to_string(kMaxWalls) + " walls");
@@ -111,8 +117,8 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
       store3(v, i, p.v);
       store3(w, i, p.w);
       radius(i) = p.radius;
-      mass(i) = p.density * 4.0 / 3.0 * M_PI * p.radius * p.radius * p.radius;
-      inertia(i) = 0.4 * mass(i) * p.radius * p.radius;
+      mass(i) = p.mass();
+      inertia(i) = p.inertia();
       id(i) = i;
       flags(i) = p.flag;
     }
