@@ -306,11 +306,17 @@ inline void sumClosingRows(const ClosingRows &rows, int n, int count, const Clos
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
 /// the next drift will give (bitsDouble turns them back).
+/// With `spread` (ClosingItems::ReduceSpread) up to kSpreadParticles particles take blocks of at
+/// most 128 threads (the launch bound; Kokkos halves its 256 to meet it).
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-               const ClosingSettings &settings, long long *packed) {
+               const ClosingSettings &settings, bool spread, long long *packed) {
+  using SpreadPolicy = Kokkos::RangePolicy<ExecSpace, LightWeight, Kokkos::LaunchBounds<128, 1>>;
   ClosingKernel<Law> k{(unsigned)(3 * settings.nWalls + 1), ps, cs, walls, settings};
-  Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
+  if (spread && ps.nOwned <= kSpreadParticles)
+    Kokkos::parallel_reduce("icedem::walls_water_kick", SpreadPolicy(0, ps.nOwned), k, packed);
+  else
+    Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
 }
 
 /// \brief The same in two passes (ClosingItems::Split): the per-particle work as a parallel_for

@@ -230,13 +230,16 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_spread", out / "reduce_spread"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  const auto b = readCheckpoint((out / "split" / "checkpoint.h5").string());
-  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
-    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
-  EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q"));
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  EXPECT_EQ(loads, test::readFile(out / "split" / "loads.csv"));
+  for (const char *form : {"split", "reduce_spread"}) {
+    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
+    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
+    EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q")) << form;
+    EXPECT_EQ(loads, test::readFile(out / form / "loads.csv")) << form;
+  }
   // The comparison covers the cone's contacts and broken bonds.
   EXPECT_GT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "Fx_step_max_N"), 1.0);
   EXPECT_LT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_intact"),

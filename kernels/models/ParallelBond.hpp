@@ -27,9 +27,9 @@ struct BondLaw {
   /// Eq. 3 as printed, |F_n| / A (true: compression fails a bond as tension does), or the signed
   /// F_n / A of Potyondy & Cundall, tension positive (false).
   bool absoluteNormal = false;
-  /// The particle that most bonds join (radius, mass, inertia; set by the engine) and the
-  /// constants of a bond between two of them, worked out once with the expressions
-  /// bondConstants uses, so a bond between two such particles takes them as they are.
+  /// A particle like the sheet's (radius, mass, inertia; the engine takes its first bonded
+  /// particle's) and the constants of a bond between two of them, worked out once with the
+  /// expressions bondConstants uses, so a bond between two such particles takes them as they are.
   bool hasCommon = false;
   double commonRadius = 0.0, commonMass = 0.0, commonInertia = 0.0;
   BondConstants common{};

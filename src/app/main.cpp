@@ -53,12 +53,12 @@ int main(int argc, char **argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "particle", "slot", "fused"}));
   benchCmd
-      ->add_option(
-          "--closing", bench.closing,
-          "passes of the closing kernel: auto, reduce (one reduction) or split (a pass, then a reduction of its "
-          "rows; results identical)")
+      ->add_option("--closing", bench.closing,
+                   "passes of the closing kernel: auto, reduce (one reduction), split (a pass, then a reduction of its "
+                   "rows) or reduce_spread (the one reduction in blocks of 128 threads up to 16 384 particles; results "
+                   "identical)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "reduce", "split"}));
+      ->check(CLI::IsMember({"auto", "reduce", "split", "reduce_spread"}));
   benchCmd
       ->add_option("--drift", bench.drift,
                    "the drift: fused into the previous step's closing kernel, or separate (its own kernel; results "
