@@ -61,4 +61,10 @@ if(ICEDEM_PYTHON3)
            COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/ensemble_test.py ${PROJECT_SOURCE_DIR}
                    $<TARGET_FILE:icedem>)
   set_tests_properties(Ensemble.MembersOffsetAndSpreadAfterAWallLimitStop PROPERTIES TIMEOUT 300)
+  # tools/device_batch.sh: a run stopped by its wall limit, packed in pieces, unpacked on a fresh
+  # node (--from) and continued to its end gives the whole run's records and snapshots bit for bit.
+  add_test(NAME DeviceBatch.PiecesCarryARunToAFreshNode
+           COMMAND ${ICEDEM_PYTHON3} ${PROJECT_SOURCE_DIR}/tests/device_batch_test.py ${PROJECT_SOURCE_DIR}
+                   $<TARGET_FILE:icedem>)
+  set_tests_properties(DeviceBatch.PiecesCarryARunToAFreshNode PROPERTIES TIMEOUT 600)
 endif()
