@@ -76,15 +76,11 @@ enum class ClosingItems {
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
   Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
           ///< integer sums of the rows' columns (a team per chunk of a column)
-  /// The one reduction, on up to kSpreadParticles particles in blocks of 128 threads instead of
-  /// Kokkos' 256: the reduction's grid is at most as many blocks as a block has threads, so a
-  /// small sheet's threads spread over twice the multiprocessors (the same on a CPU)
-  ReduceSpread,
+  /// The one reduction, its sums a value of fixed size where the walls are 1 or 4 (3 sums a wall
+  /// + 1): Kokkos reduces a static-size value by its own path (warp shuffles on a GPU) instead of
+  /// the runtime-sized array's; other wall counts as Reduce
+  ReduceStatic,
 };
-
-/// The most particles ClosingItems::ReduceSpread spreads: up to 128 x 128 the blocks of 128
-/// threads hold the threads that blocks of 256 would (to within a block); beyond, fewer.
-constexpr int kSpreadParticles = 128 * 128;
 
 /// \brief The closing kernel's passes under ClosingItems::Auto on this backend.
 inline ClosingItems closingItemsFor() { return ClosingItems::Reduce; }
@@ -93,12 +89,12 @@ inline ClosingItems resolveClosingItems(ClosingItems items) {
   return items == ClosingItems::Auto ? closingItemsFor() : items;
 }
 
-/// \brief The passes named "auto", "reduce", "split" or "reduce_spread" (as run.closing_kernel and
+/// \brief The passes named "auto", "reduce", "split" or "reduce_static" (as run.closing_kernel and
 /// `icedem bench --closing` spell them; the case file and the command line check the name).
 inline ClosingItems closingItemsNamed(const std::string &name) {
   return name == "reduce"          ? ClosingItems::Reduce
          : name == "split"         ? ClosingItems::Split
-         : name == "reduce_spread" ? ClosingItems::ReduceSpread
+         : name == "reduce_static" ? ClosingItems::ReduceStatic
                                    : ClosingItems::Auto;
 }
 

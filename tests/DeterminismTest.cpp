@@ -230,10 +230,10 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_spread", out / "reduce_spread"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_spread"}) {
+  for (const char *form : {"split", "reduce_static"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
       EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
@@ -244,5 +244,40 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   EXPECT_GT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "Fx_step_max_N"), 1.0);
   EXPECT_LT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_intact"),
             test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_initial"));
+  fs::remove_all(out);
+}
+
+// Four walls (the shrunk HSVA sheet four times as one batch, a cone each): the closing sums as a
+// fixed-size value of 13 integers give the runtime-sized array's bits, every case's loads too.
+TEST(Determinism, StaticClosingSumsOfFourWallsChangeNothing) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_closing4_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  fs::create_directories(out);
+  const std::string source = test::sourceDir() + "/cases/hsva/cone_v380.toml";
+  std::string cases;
+  for (int k = 1; k <= 4; ++k) {
+    const fs::path copy = out / ("sheet" + std::to_string(k) + ".toml");
+    fs::copy_file(source, copy);
+    cases += copy.string() + " ";
+  }
+  const std::string args = cases + "--set plate.length=0.6 --set plate.width=0.8 --set "
+                                   "structure.position=[0.906,0.4,0.0] --set run.end_time=0.03 --set "
+                                   "run.snapshot_interval=0";
+  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
+  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
+  const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
+  const auto b = readCheckpoint((out / "reduce_static" / "checkpoint.h5").string());
+  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  EXPECT_EQ(a.d("engine/wall_force").size(), 12u) << "four walls";
+  for (int k = 1; k <= 4; ++k) {
+    const std::string sheet = "sheet" + std::to_string(k);
+    const std::string loads = test::readFile(out / "reduce" / sheet / "loads.csv");
+    EXPECT_FALSE(loads.empty()) << sheet;
+    EXPECT_EQ(loads, test::readFile(out / "reduce_static" / sheet / "loads.csv")) << sheet;
+    EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / sheet / "summary.json"), "Fx_step_max_N"), 1.0)
+        << sheet << ": the cone is in the ice";
+  }
   fs::remove_all(out);
 }

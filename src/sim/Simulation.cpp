@@ -287,7 +287,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
         closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
                        packed);
       else
-        closeStep(law, particles_, contacts_, walls_, s, closing_ == ClosingItems::ReduceSpread, packed);
+        closeStep(law, particles_, contacts_, walls_, s, closing_, packed);
     });
   });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
