@@ -323,15 +323,12 @@ template <class Law, int N> struct FixedClosingKernel {
   }
 };
 
-/// \brief The wall counts whose sums ClosingItems::ReduceStatic reduces as a fixed-size value:
-/// one structure, and four (a four-leg jacket, or a batch of four single structures).
-constexpr bool staticClosingWalls(int nWalls) { return nWalls == 1 || nWalls == 4; }
-
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
 /// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce or
-/// ClosingItems::ReduceStatic (the same sums as a fixed-size value where staticClosingWalls
-/// allows, otherwise as Reduce): the same integers either way.
+/// ClosingItems::ReduceStatic (the same sums as a fixed-size value with one wall, a single
+/// structure, or four, a four-leg jacket or four single structures as a batch; otherwise as
+/// Reduce): the same integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                const ClosingSettings &settings, ClosingItems form, long long *packed) {
