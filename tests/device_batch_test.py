@@ -120,9 +120,8 @@ def main():
         finally:
             for d in (run_dir, run_dir + "_whole"):
                 shutil.rmtree(d, ignore_errors=True)
-                for suffix in (".log",):
-                    if os.path.exists(d + suffix):
-                        os.remove(d + suffix)
+                if os.path.exists(d + ".log"):
+                    os.remove(d + ".log")
     if failures:
         sys.exit(f"{len(failures)} check(s) failed")
     print("device_batch_test: all checks passed")

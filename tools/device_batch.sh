@@ -26,6 +26,7 @@ shift 4
 export OMP_PROC_BIND=false HDF5_USE_FILE_LOCKING=FALSE
 run=/tmp/$name
 piece=${ICEDEM_BATCH_PIECE:-15M}
+pieceBytes=$(numfmt --from=iec "$piece") || exit 2
 joined() { # joined FILE: the file, or its pieces FILE.aa FILE.ab ... in order, to stdout
   if [ -f "$1" ]; then cat "$1"; else cat "$1".??; fi
 }
@@ -70,7 +71,7 @@ done
 # Exit status 4: stopped by the wall limit with a checkpoint to go on from.
 [ $status = 4 ] && [ -f "$run/checkpoint.h5" ] && xz -T0 -3 -c "$run/checkpoint.h5" >"$out/${name}_checkpoint.h5.xz"
 for f in "$out"/*; do
-  [ -f "$f" ] && [ "$(stat -c %s "$f")" -gt "$(numfmt --from=iec "$piece")" ] || continue
+  [ -f "$f" ] && [ "$(stat -c %s "$f")" -gt "$pieceBytes" ] || continue
   split -b "$piece" "$f" "$f." && rm "$f"
 done
 ls -la "$out"
