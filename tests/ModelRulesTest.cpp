@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,9 +17,12 @@ using icedem::test::sourceDir;
 namespace {
 CaseConfig reference(const std::string &name) { return loadCase(sourceDir() + "/cases/" + name, {}); }
 
-const std::vector<std::string> kSheetCases = {"hsva/cone_v040.toml", "hsva/cone_v100.toml",  "hsva/cone_v200.toml",
-                                              "hsva/cone_v380.toml", "hsva/cone_short.toml", "bohai/upward.toml",
-                                              "bohai/downward.toml", "bohai/wide_sheet.toml"};
+const std::vector<std::string> kSheetCases = {
+    "hsva/cone_v040.toml",         "hsva/cone_v100.toml",         "hsva/cone_v200.toml",
+    "hsva/cone_v380.toml",         "hsva/cone_short.toml",        "bohai/upward.toml",
+    "bohai/downward.toml",         "bohai/wide_sheet.toml",       "bohai/upward_wide.toml",
+    "bohai/jacket4_2D_0deg.toml",  "bohai/jacket4_2D_45deg.toml", "bohai/jacket4_4D_0deg.toml",
+    "bohai/jacket4_4D_45deg.toml", "bohai/jacket4_8D_0deg.toml",  "bohai/jacket4_8D_45deg.toml"};
 } // namespace
 
 TEST(ModelRules, EverySheetCaseRunsTheChosenRules) {
@@ -40,6 +44,21 @@ TEST(ModelRules, EverySheetCaseRunsTheChosenRules) {
   EXPECT_EQ(reference("plate_impact.toml").contact.model, "hertz");
 }
 
+TEST(ModelRules, EverySheetCaseFileIsChecked) {
+  // A case file added under cases/hsva or cases/bohai is checked against the rules above, so none
+  // can run other rules unnoticed.
+  int seen = 0;
+  for (const char *section : {"hsva", "bohai"})
+    for (const auto &entry : std::filesystem::directory_iterator(sourceDir() + "/cases/" + section)) {
+      if (entry.path().extension() != ".toml")
+        continue;
+      const std::string name = std::string(section) + "/" + entry.path().filename().string();
+      EXPECT_NE(std::find(kSheetCases.begin(), kSheetCases.end(), name), kSheetCases.end()) << name;
+      ++seen;
+    }
+  EXPECT_EQ(seen, int(kSheetCases.size()));
+}
+
 TEST(ModelRules, CasesOfOneSectionShareEveryLaw) {
   auto same = [](const CaseConfig &a, const CaseConfig &b) {
     EXPECT_DOUBLE_EQ(a.ice.kn, b.ice.kn);
@@ -57,7 +76,9 @@ TEST(ModelRules, CasesOfOneSectionShareEveryLaw) {
     SCOPED_TRACE(n);
     same(hsva, reference(n));
   }
-  for (const char *n : {"bohai/downward.toml", "bohai/wide_sheet.toml"}) {
+  for (const auto &n : kSheetCases) {
+    if (n.rfind("bohai/", 0) != 0)
+      continue;
     SCOPED_TRACE(n);
     same(bohai, reference(n));
   }
