@@ -14,6 +14,8 @@
 # particle-steps/s and bond-steps/s; the table printed at the end gives icedem's rate over LAMMPS'.
 #   tools/lammps_compare.sh [-o OUT] [--sizes 1e4,1e5] [--steps N] [--no-impact]
 # (OUT default runs/lammps; N default 1000 timed steps after 200 of warm-up, in both codes).
+# ICEDEM_LAMMPS_CACHE moves the cache (default .cache/lammps); ICEDEM_LAMMPS_KEEP=DIR keeps the
+# runs' inputs and logs in DIR (LAMMPS' timing breakdown by section is in each log).
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=$repo/runs/lammps sizes=1e4,1e5 steps=1000 impact=1
@@ -23,7 +25,7 @@ while [ $# -gt 0 ]; do
   --sizes) sizes=$2; shift 2 ;;
   --steps) steps=$2; shift 2 ;;
   --no-impact) impact=0; shift ;;
-  *) sed -n '2,16p' "$0" >&2; exit 2 ;;
+  *) sed -n '2,18p' "$0" >&2; exit 2 ;;
   esac
 done
 mkdir -p "$out"
@@ -75,11 +77,12 @@ cpu=$(lscpu | awk -F: '/Model name/ {gsub(/^ +/, "", $2); print $2; exit}')
 label="$cpu, 1 core, $(date -u +%F)"
 csv=$out/lammps_compare.csv
 [ -f "$csv" ] || echo "label,code,case,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s" >"$csv"
-work=${ICEDEM_LAMMPS_KEEP:-$(mktemp -d)}; mkdir -p "$work"
+work=${ICEDEM_LAMMPS_KEEP:-$(mktemp -d)}
+mkdir -p "$work"
 [ -n "${ICEDEM_LAMMPS_KEEP:-}" ] || trap 'rm -rf "$work"' EXIT
 
 # LAMMPS' own timing of its last run: "Loop time of T on P procs for S steps with A atoms"; the
-# bonds from its last "N bonds" count (create_bonds reports "Added N bonds", the run's end "Bonds").
+# bonds are those create_bonds made ("Added N bonds", the plate's and the ball's together).
 lammps_row() { # lammps_row CASE LOG
   python3 - "$1" "$2" "$label" "$(cat "$cache/bin/VERSION")" >>"$csv" <<'EOF'
 import re, sys
