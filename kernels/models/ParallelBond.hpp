@@ -110,8 +110,8 @@ struct BondPair {
 };
 
 /// \brief Evaluates force and moments of an intact bond of rest length L0 and tests it.
-KOKKOS_INLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair &p, double L0,
-                                              const BondIncrement &old, double dt) {
+KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair &p, double L0,
+                                                   const BondIncrement &old, double dt) {
   BondForce out;
   const bool common = law.hasCommon && p.ra == law.commonRadius && p.rb == law.commonRadius && p.ma == law.commonMass &&
                       p.mb == law.commonMass && p.Ia == law.commonInertia && p.Ib == law.commonInertia;
