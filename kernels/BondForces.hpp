@@ -65,7 +65,7 @@ struct BondSlotKernel {
   BondLaw law;
   double dt;
 
-  KOKKOS_INLINE_FUNCTION bool operator()(int i, int s) const {
+  KOKKOS_FORCEINLINE_FUNCTION bool operator()(int i, int s) const {
     const int j = bs.partner(i, s);
     if (j < 0)
       return false;

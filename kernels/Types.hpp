@@ -161,7 +161,7 @@ template <class V> KOKKOS_FORCEINLINE_FUNCTION void store3(const V &v, int i, in
 /// \brief Carries an incremental tangential quantity `a` along with a pair: removes its
 /// component along the new unit normal `n` (the normal has tilted), turns it about `n` by the
 /// small angle `phi` (the pair's mean spin along n times dt), and keeps its length.
-KOKKOS_INLINE_FUNCTION Vec3 followPair(const Vec3 &a, const Vec3 &n, double phi) {
+KOKKOS_FORCEINLINE_FUNCTION Vec3 followPair(const Vec3 &a, const Vec3 &n, double phi) {
   const double a2 = dot(a, a);
   const double an = dot(a, n);
   const Vec3 t = a - an * n;

@@ -109,7 +109,8 @@ struct BondPair {
   double ra, rb, ma, mb, Ia, Ib;
 };
 
-/// \brief Evaluates force and moments of an intact bond of rest length L0 and tests it.
+/// \brief Evaluates force and moments of an intact bond of rest length L0 and tests it. Always
+/// inlined: as a call, a CPU passes the pair and the result through memory.
 KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateBond(const BondLaw &law, const BondPair &p, double L0,
                                                    const BondIncrement &old, double dt) {
   BondForce out;

@@ -27,8 +27,8 @@ struct WaterForce {
 
 /// \brief Buoyancy rho_w g V_cap (up), drag -1/2 rho_w C_d pi r^2 phi |v_rel| v_rel and spin drag
 /// -1/2 rho_w C_d phi r^5 |w| w, phi = V_cap / V the submerged fraction.
-KOKKOS_INLINE_FUNCTION WaterForce waterForce(const WaterLaw &law, const Vec3 &x, const Vec3 &v, const Vec3 &w,
-                                             double r) {
+KOKKOS_FORCEINLINE_FUNCTION WaterForce waterForce(const WaterLaw &law, const Vec3 &x, const Vec3 &v, const Vec3 &w,
+                                                  double r) {
   WaterForce out;
   const double vCap = submergedVolume(r, x.z - law.level);
   if (vCap <= 0.0)
