@@ -35,20 +35,8 @@ lmp=$cache/bin/lmp
 
 # --- LAMMPS from Debian's source package, built once -------------------------------------------
 if [ ! -x "$lmp" ]; then
-  # The archive this system's apt already uses (deb822 or one-line sources), for its source suite.
-  uri=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/*.sources 2>/dev/null || true)
-  [ -n "$uri" ] || uri=$(awk '$1 == "deb" {for (i = 2; i <= NF; ++i) if ($i ~ /^[a-z]+:\/\//) {print $i; exit}}' \
-    /etc/apt/sources.list 2>/dev/null || true)
-  [ -n "$uri" ] || { echo "lammps_compare.sh: no Debian archive in this system's apt sources" >&2; exit 1; }
-  apt=$cache/apt
-  mkdir -p "$apt/lists/partial" "$apt/cache/archives/partial" "$cache/src"
-  echo "deb-src [signed-by=/usr/share/keyrings/debian-archive-keyring.gpg] $uri $suite main" >"$apt/sources.list"
-  opts=(-o "Dir::Etc::SourceList=$apt/sources.list" -o Dir::Etc::SourceParts=/dev/null
-    -o "Dir::State::Lists=$apt/lists" -o "Dir::Cache=$apt/cache")
-  apt-get "${opts[@]}" update >&2
-  # The orig and debian tarballs (apt-get fetches the .dsc too where the archive serves it, and
-  # unpacks with dpkg-source when it can; where it cannot, the tarballs are unpacked below).
-  (cd "$cache/src" && apt-get "${opts[@]}" source lammps >&2) || true
+  mkdir -p "$cache/src"
+  "$repo/tools/debian_source.sh" lammps "$cache/src" "$suite" >&2
   orig=$(ls "$cache"/src/lammps_*.orig.tar.* 2>/dev/null | head -1)
   deb=$(ls "$cache"/src/lammps_*.debian.tar.* 2>/dev/null | head -1)
   [ -n "$orig" ] && [ -n "$deb" ] || { echo "lammps_compare.sh: no LAMMPS source package from $suite" >&2; exit 1; }

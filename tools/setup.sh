@@ -67,21 +67,8 @@ kokkos_src=$cache/kokkos-3.4.01-src
 if [ ! -f "$kokkos_src/.patched" ]; then
   tarballs=("$cache"/trilinos_13.2.0*.orig.tar.*)
   if [ ${#tarballs[@]} -eq 0 ]; then
-    # deb-src entry derived from the system's own apt sources (same URIs and suites).
-    srcdir=$cache/apt-src
-    mkdir -p "$srcdir/lists/partial" "$srcdir/sources.list.d"
-    src_file=$(grep -l '^Types: *deb' /etc/apt/sources.list.d/*.sources 2>/dev/null | head -n 1 || true)
-    if [ -n "$src_file" ]; then
-      sed 's/^Types: *deb$/Types: deb-src/' "$src_file" >"$srcdir/sources.list.d/src.sources"
-    else
-      grep '^deb ' /etc/apt/sources.list | sed 's/^deb /deb-src /' >"$srcdir/sources.list.d/src.list"
-    fi
-    aptopt=(-o "Dir::Etc::SourceList=/dev/null" -o "Dir::Etc::SourceParts=$srcdir/sources.list.d"
-      -o "Dir::State::Lists=$srcdir/lists" -o "Debug::NoLocking=1")
-    log "fetching the Debian trilinos source package index"
-    apt-get "${aptopt[@]}" update -qq
-    log "downloading the trilinos orig tarball (Kokkos 3.4.01 inside)"
-    (cd "$cache" && apt-get "${aptopt[@]}" source --download-only -qq trilinos)
+    log "downloading the Debian trilinos source package (Kokkos 3.4.01 inside)"
+    "$repo/tools/debian_source.sh" trilinos "$cache"
     tarballs=("$cache"/trilinos_13.2.0*.orig.tar.*)
     [ ${#tarballs[@]} -gt 0 ] || { echo "setup.sh: trilinos source download failed" >&2; exit 1; }
   fi
