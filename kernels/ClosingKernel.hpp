@@ -323,12 +323,51 @@ template <class Law, int N> struct FixedClosingKernel {
   }
 };
 
+/// \brief The closing kernel as a team reduction (ClosingItems::ReduceTeams): the same
+/// per-particle work and the same fixed-size sums, the particles cut into teams. Kokkos 3.4
+/// reduces a RangePolicy's values through shared memory whatever their type and gives it at most
+/// as many blocks as a block has threads; a TeamPolicy's values of static size it joins by warp
+/// shuffles, over as many blocks as the league has teams. Each thread sums the particles
+/// base + rank, base + rank + size, ... of its team's run of `perTeam`.
+template <class Law, int N> struct TeamClosingKernel {
+  using value_type = FixedClosingSums<N>;
+  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
+  ClosingKernel<Law> k;
+  int n, perTeam;
+  KOKKOS_INLINE_FUNCTION void init(value_type &sums) const { closingSumsInit(sums.v, N); }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type &dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type &src) const {
+    closingSumsJoin(dst.v, src.v, N);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const typename Policy::member_type &team, value_type &sums) const {
+    const int b = team.league_rank() * perTeam, e = b + perTeam < n ? b + perTeam : n;
+    for (int i = b + team.team_rank(); i < e; i += team.team_size())
+      k.particle(i, ReduceSink{sums.v, N - 1});
+  }
+};
+
+/// \brief The team reduction's cut: `size` threads a team and `perTeam` particles a team. On a GPU
+/// one particle a thread in teams of 64 threads (a 1e4-particle sheet on 157 blocks, where the
+/// RangePolicy reduction takes 40 of 256), until the league reaches 1024 teams; beyond that each
+/// team takes more particles. On a CPU a team is one thread, 256 particles at a time.
+struct ClosingTeams {
+  int size, perTeam, league;
+};
+inline ClosingTeams closingTeamsFor(int n, bool device) {
+  if (!device)
+    return {1, 256, std::max(1, (n + 255) / 256)};
+  constexpr int kSize = 64, kMaxLeague = 1024;
+  const int per = std::max(1, (n + kSize * kMaxLeague - 1) / (kSize * kMaxLeague)) * kSize;
+  return {kSize, per, std::max(1, (n + per - 1) / per)};
+}
+
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
-/// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce or
+/// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce,
 /// ClosingItems::ReduceStatic (the same sums as a fixed-size value with one wall, a single
 /// structure, or four, a four-leg jacket or four single structures as a batch; otherwise as
-/// Reduce): the same integers either way.
+/// Reduce) or ClosingItems::ReduceTeams (that value reduced over teams; the same wall counts):
+/// the same integers every way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                const ClosingSettings &settings, ClosingItems form, long long *packed) {
@@ -341,10 +380,25 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
     for (int c = 0; c < N; ++c)
       packed[c] = sums.v[c];
   };
+  const auto teams = [&](auto n) {
+    constexpr int N = decltype(n)::value;
+    using Kernel = TeamClosingKernel<Law, N>;
+    constexpr bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+    const ClosingTeams cut = closingTeamsFor(ps.nOwned, device);
+    FixedClosingSums<N> sums;
+    Kokkos::parallel_reduce("icedem::walls_water_kick", typename Kernel::Policy(cut.league, cut.size),
+                            Kernel{k, ps.nOwned, cut.perTeam}, sums);
+    for (int c = 0; c < N; ++c)
+      packed[c] = sums.v[c];
+  };
   if (form == ClosingItems::ReduceStatic && settings.nWalls == 1)
     fixed(std::integral_constant<int, 4>{});
   else if (form == ClosingItems::ReduceStatic && settings.nWalls == 4)
     fixed(std::integral_constant<int, 13>{});
+  else if (form == ClosingItems::ReduceTeams && settings.nWalls == 1)
+    teams(std::integral_constant<int, 4>{});
+  else if (form == ClosingItems::ReduceTeams && settings.nWalls == 4)
+    teams(std::integral_constant<int, 13>{});
   else
     Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
 }

@@ -77,9 +77,11 @@ enum class ClosingItems {
   Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
           ///< integer sums of the rows' columns (a team per chunk of a column)
   /// The one reduction, its sums a value of fixed size where the walls are 1 or 4 (3 sums a wall
-  /// + 1): Kokkos reduces a static-size value by its own path (warp shuffles on a GPU) instead of
-  /// the runtime-sized array's; other wall counts as Reduce
+  /// + 1) instead of a runtime-sized array; other wall counts as Reduce
   ReduceStatic,
+  /// The one pass as a team reduction of that fixed-size value (teams of 64 threads on a GPU,
+  /// joined by warp shuffles, one particle a thread up to 1024 teams); other wall counts as Reduce
+  ReduceTeams,
 };
 
 /// \brief The closing kernel's passes under ClosingItems::Auto on this backend.
@@ -89,12 +91,13 @@ inline ClosingItems resolveClosingItems(ClosingItems items) {
   return items == ClosingItems::Auto ? closingItemsFor() : items;
 }
 
-/// \brief The passes named "auto", "reduce", "split" or "reduce_static" (as run.closing_kernel and
+/// \brief The passes named "auto", "reduce", "split", "reduce_static" or "reduce_teams" (as run.closing_kernel and
 /// `icedem bench --closing` spell them; the case file and the command line check the name).
 inline ClosingItems closingItemsNamed(const std::string &name) {
   return name == "reduce"          ? ClosingItems::Reduce
          : name == "split"         ? ClosingItems::Split
          : name == "reduce_static" ? ClosingItems::ReduceStatic
+         : name == "reduce_teams"  ? ClosingItems::ReduceTeams
                                    : ClosingItems::Auto;
 }
 

@@ -231,9 +231,10 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_static"}) {
+  for (const char *form : {"split", "reduce_static", "reduce_teams"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
       EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
@@ -248,7 +249,8 @@ TEST(Determinism, ClosingPassesChangeNothing) {
 }
 
 // Four walls (the shrunk HSVA sheet four times as one batch, a cone each): the closing sums as a
-// fixed-size value of 13 integers give the runtime-sized array's bits, every case's loads too.
+// fixed-size value of 13 integers, in one reduction and over teams, give the runtime-sized array's
+// bits, every case's loads too.
 TEST(Determinism, StaticClosingSumsOfFourWallsChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing4_" + std::to_string(::getpid()));
@@ -266,16 +268,20 @@ TEST(Determinism, StaticClosingSumsOfFourWallsChangeNothing) {
                                    "run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
+  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  const auto b = readCheckpoint((out / "reduce_static" / "checkpoint.h5").string());
-  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
-    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  for (const char *form : {"reduce_static", "reduce_teams"}) {
+    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
+    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
+  }
   EXPECT_EQ(a.d("engine/wall_force").size(), 12u) << "four walls";
   for (int k = 1; k <= 4; ++k) {
     const std::string sheet = "sheet" + std::to_string(k);
     const std::string loads = test::readFile(out / "reduce" / sheet / "loads.csv");
     EXPECT_FALSE(loads.empty()) << sheet;
-    EXPECT_EQ(loads, test::readFile(out / "reduce_static" / sheet / "loads.csv")) << sheet;
+    for (const char *form : {"reduce_static", "reduce_teams"})
+      EXPECT_EQ(loads, test::readFile(out / form / sheet / "loads.csv")) << form << ": " << sheet;
     EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / sheet / "summary.json"), "Fx_step_max_N"), 1.0)
         << sheet << ": the cone is in the ice";
   }

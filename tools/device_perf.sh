@@ -17,10 +17,11 @@
 # closing form; ICEDEM_PERF_JACKET=SECONDS adds cases/bohai/jacket4_4D_45deg.toml for that much
 # simulated time with each closing form, its summary into OUT/jacket_FORM.json (both before ncu).
 # ICEDEM_PERF_DRIFT lists the drift forms of the bench at the sizes (default "fused"; for example
-# "fused separate"); the other measurements take the first.
+# "fused separate"); the other measurements take the first. ICEDEM_PERF_NCU=durations measures only
+# the kernel durations with Nsight Compute (not its sections), ICEDEM_PERF_NCU=0 neither.
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,20p' "$0" >&2
+  sed -n '2,22p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
@@ -68,7 +69,8 @@ if [ -n "${ICEDEM_PERF_JACKET:-}" ]; then
     cp "/tmp/device_perf_jacket_$c/summary.json" "$out/jacket_$c.json" 2>/dev/null
   done
 fi
-if command -v ncu >/dev/null 2>&1; then
+ncuParts=${ICEDEM_PERF_NCU:-all}
+if [ "$ncuParts" != 0 ] && command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
     [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
     # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused, one
@@ -80,7 +82,7 @@ if command -v ncu >/dev/null 2>&1; then
       --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
       ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" -o /tmp/device_perf_ncu \
       >"$out/ncu_durations_$c.txt" 2>&1
-    timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
+    [ "$ncuParts" = durations ] || timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
       --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
       --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" \
       -o /tmp/device_perf_ncu >"$out/ncu_sections_$c.txt" 2>&1
