@@ -19,9 +19,10 @@
 # ICEDEM_PERF_DRIFT lists the drift forms of the bench at the sizes (default "fused"; for example
 # "fused separate"); the other measurements take the first. ICEDEM_PERF_NCU=durations measures only
 # the kernel durations with Nsight Compute (not its sections), ICEDEM_PERF_NCU=0 neither.
+# ICEDEM_PERF_ENGINES names the engines to time (default: every one in the bundle).
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,22p' "$0" >&2
+  sed -n '2,23p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
@@ -32,6 +33,7 @@ cd "$bundle" || exit 2
 export LD_LIBRARY_PATH=$bundle/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH} OMP_PROC_BIND=false HDF5_USE_FILE_LOCKING=FALSE
 engines=(icedem)
 [ -x icedem_fp32 ] && engines+=(icedem_fp32)
+[ -n "${ICEDEM_PERF_ENGINES:-}" ] && engines=($ICEDEM_PERF_ENGINES)
 card=$(nvidia-smi --query-gpu=name --format=csv,noheader 2>/dev/null | head -1)
 nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv,noheader >>"$log" 2>&1
 day=$(date -u +%F)
