@@ -15,8 +15,8 @@
 /// Each thread reads and writes only its own particle (walls and water are one-body forces), so
 /// the kick may update the velocity in the same pass without a race.
 ///
-/// Two forms (ClosingItems): one parallel_reduce over the particles (closeStep; its sums a
-/// runtime-sized array, or with ClosingItems::ReduceStatic a value of fixed size), or a parallel_for
+/// Three forms (ClosingItems): one parallel_reduce over the particles (closeStep; its sums a
+/// runtime-sized array), the same over teams of particles (its sums a value of fixed size), or a parallel_for
 /// that writes each particle's shares of the sums into its own row of a scratch array, then a team
 /// per chunk of each column that sums it (closeStepSplit). Kokkos gives a reduction over a
 /// runtime-sized array at most as many blocks as a block has threads on a GPU, and its shared
@@ -306,22 +306,8 @@ inline void sumClosingRows(const ClosingRows &rows, int n, int count, const Clos
 }
 
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall
-/// + 1), for ClosingItems::ReduceStatic: Kokkos reduces such a value as one of a static size
-/// (on a GPU, its blocks' values joined by warp shuffles) rather than as a runtime-sized array.
+/// + 1), for ClosingItems::ReduceTeams.
 template <int N> struct FixedClosingSums { long long v[N]; };
-
-template <class Law, int N> struct FixedClosingKernel {
-  using value_type = FixedClosingSums<N>;
-  ClosingKernel<Law> k;
-  KOKKOS_INLINE_FUNCTION void init(value_type &sums) const { closingSumsInit(sums.v, N); }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type &dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type &src) const {
-    closingSumsJoin(dst.v, src.v, N);
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type &sums) const {
-    k.particle(i, ReduceSink{sums.v, N - 1});
-  }
-};
 
 /// \brief The closing kernel as a team reduction (ClosingItems::ReduceTeams): the same
 /// per-particle work and the same fixed-size sums, the particles cut into teams. Kokkos 3.4
@@ -363,23 +349,15 @@ inline ClosingTeams closingTeamsFor(int n, bool device) {
 
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
-/// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce,
-/// ClosingItems::ReduceStatic (the same sums as a fixed-size value with one wall, a single
-/// structure, or four, a four-leg jacket or four single structures as a batch; otherwise as
-/// Reduce) or ClosingItems::ReduceTeams (that value reduced over teams; the same wall counts):
-/// the same integers every way.
+/// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce or
+/// ClosingItems::ReduceTeams (the same sums as a fixed-size value reduced over teams, with one
+/// wall, a single structure, or four, a four-leg jacket or four single structures as a batch;
+/// otherwise as Reduce): the same integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                const ClosingSettings &settings, ClosingItems form, long long *packed) {
   const unsigned count = unsigned(3 * settings.nWalls + 1);
   ClosingKernel<Law> k{count, ps, cs, walls, settings};
-  const auto fixed = [&](auto n) {
-    constexpr int N = decltype(n)::value;
-    FixedClosingSums<N> sums;
-    Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), FixedClosingKernel<Law, N>{k}, sums);
-    for (int c = 0; c < N; ++c)
-      packed[c] = sums.v[c];
-  };
   const auto teams = [&](auto n) {
     constexpr int N = decltype(n)::value;
     using Kernel = TeamClosingKernel<Law, N>;
@@ -391,11 +369,7 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
     for (int c = 0; c < N; ++c)
       packed[c] = sums.v[c];
   };
-  if (form == ClosingItems::ReduceStatic && settings.nWalls == 1)
-    fixed(std::integral_constant<int, 4>{});
-  else if (form == ClosingItems::ReduceStatic && settings.nWalls == 4)
-    fixed(std::integral_constant<int, 13>{});
-  else if (form == ClosingItems::ReduceTeams && settings.nWalls == 1)
+  if (form == ClosingItems::ReduceTeams && settings.nWalls == 1)
     teams(std::integral_constant<int, 4>{});
   else if (form == ClosingItems::ReduceTeams && settings.nWalls == 4)
     teams(std::integral_constant<int, 13>{});

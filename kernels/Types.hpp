@@ -72,33 +72,41 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
 /// forces in fixed point and the largest displacement. Both give the same integers, so the same
 /// result bit for bit; only the speed differs.
 enum class ClosingItems {
-  Auto,   ///< the engine's choice by backend (closingItemsFor); never passed to a kernel
+  Auto,   ///< the engine's choice by backend, size and walls (closingItemsFor); never passed to a kernel
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
   Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
           ///< integer sums of the rows' columns (a team per chunk of a column)
-  /// The one reduction, its sums a value of fixed size where the walls are 1 or 4 (3 sums a wall
-  /// + 1) instead of a runtime-sized array; other wall counts as Reduce
-  ReduceStatic,
-  /// The one pass as a team reduction of that fixed-size value (teams of 64 threads on a GPU,
-  /// joined by warp shuffles, one particle a thread up to 1024 teams); other wall counts as Reduce
+  /// The one pass as a team reduction, its sums a value of fixed size where the walls are 1 or 4
+  /// (3 sums a wall + 1; teams of 64 threads on a GPU, joined by warp shuffles, one particle a
+  /// thread up to 1024 teams); other wall counts as Reduce
   ReduceTeams,
 };
 
-/// \brief The closing kernel's passes under ClosingItems::Auto on this backend.
-inline ClosingItems closingItemsFor() { return ClosingItems::Reduce; }
+/// \brief Below this many owned particles a GPU's closing kernel with one wall is the team reduction.
+constexpr int kTeamClosingBelow = 300000;
 
-inline ClosingItems resolveClosingItems(ClosingItems items) {
-  return items == ClosingItems::Auto ? closingItemsFor() : items;
+/// \brief The closing kernel's passes under ClosingItems::Auto for `owned` particles and `walls`
+/// walls on this backend. A GPU with one wall (a single structure) and fewer than
+/// kTeamClosingBelow particles takes the team reduction: on an H200 (FP64) its closing kernel took
+/// 12.8 against 19.2 us at 1e4 particles, and the step 1.09x and 1.04x less time at 1e4 and 1e5;
+/// at 1e6 and 4e6 it ran at 0.96-0.97x, and with four walls (a four-leg jacket) at 0.85x. Other
+/// cases and every CPU (the same speed there) take the one reduction.
+inline ClosingItems closingItemsFor(int owned, int walls) {
+  constexpr bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+  return device && walls == 1 && owned < kTeamClosingBelow ? ClosingItems::ReduceTeams : ClosingItems::Reduce;
 }
 
-/// \brief The passes named "auto", "reduce", "split", "reduce_static" or "reduce_teams" (as run.closing_kernel and
+inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls) {
+  return items == ClosingItems::Auto ? closingItemsFor(owned, walls) : items;
+}
+
+/// \brief The passes named "auto", "reduce", "split" or "reduce_teams" (as run.closing_kernel and
 /// `icedem bench --closing` spell them; the case file and the command line check the name).
 inline ClosingItems closingItemsNamed(const std::string &name) {
-  return name == "reduce"          ? ClosingItems::Reduce
-         : name == "split"         ? ClosingItems::Split
-         : name == "reduce_static" ? ClosingItems::ReduceStatic
-         : name == "reduce_teams"  ? ClosingItems::ReduceTeams
-                                   : ClosingItems::Auto;
+  return name == "reduce"         ? ClosingItems::Reduce
+         : name == "split"        ? ClosingItems::Split
+         : name == "reduce_teams" ? ClosingItems::ReduceTeams
+                                  : ClosingItems::Auto;
 }
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).

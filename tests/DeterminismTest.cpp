@@ -230,11 +230,10 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_static", "reduce_teams"}) {
+  for (const char *form : {"split", "reduce_teams"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
       EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
@@ -249,9 +248,9 @@ TEST(Determinism, ClosingPassesChangeNothing) {
 }
 
 // Four walls (the shrunk HSVA sheet four times as one batch, a cone each): the closing sums as a
-// fixed-size value of 13 integers, in one reduction and over teams, give the runtime-sized array's
-// bits, every case's loads too.
-TEST(Determinism, StaticClosingSumsOfFourWallsChangeNothing) {
+// fixed-size value of 13 integers reduced over teams give the runtime-sized array's bits, every
+// case's loads too.
+TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing4_" + std::to_string(::getpid()));
   fs::remove_all(out);
@@ -267,21 +266,17 @@ TEST(Determinism, StaticClosingSumsOfFourWallsChangeNothing) {
                                    "structure.position=[0.906,0.4,0.0] --set run.end_time=0.03 --set "
                                    "run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
-  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_static", out / "reduce_static"));
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  for (const char *form : {"reduce_static", "reduce_teams"}) {
-    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
-    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
-      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
-  }
+  const auto b = readCheckpoint((out / "reduce_teams" / "checkpoint.h5").string());
+  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
   EXPECT_EQ(a.d("engine/wall_force").size(), 12u) << "four walls";
   for (int k = 1; k <= 4; ++k) {
     const std::string sheet = "sheet" + std::to_string(k);
     const std::string loads = test::readFile(out / "reduce" / sheet / "loads.csv");
     EXPECT_FALSE(loads.empty()) << sheet;
-    for (const char *form : {"reduce_static", "reduce_teams"})
-      EXPECT_EQ(loads, test::readFile(out / form / sheet / "loads.csv")) << form << ": " << sheet;
+    EXPECT_EQ(loads, test::readFile(out / "reduce_teams" / sheet / "loads.csv")) << sheet;
     EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / sheet / "summary.json"), "Fx_step_max_N"), 1.0)
         << sheet << ": the cone is in the ice";
   }

@@ -97,7 +97,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
   items_ = resolveKernelItems(params_.kernelItems);
-  closing_ = resolveClosingItems(params_.closingItems);
+  closing_ = params_.closingItems; // Auto is resolved at each step, by the particles then owned
   bonds_.forceRows = items_ != KernelItems::Fused;
   if (distributed()) {
     distributeScene(scene, rowCount);
@@ -287,7 +287,8 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
         closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
                        packed);
       else
-        closeStep(law, particles_, contacts_, walls_, s, closing_, packed);
+        closeStep(law, particles_, contacts_, walls_, s, resolveClosingItems(closing_, particles_.nOwned, nWalls_),
+                  packed);
     });
   });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
