@@ -234,13 +234,13 @@ TEST(Restart, SoakOfRandomSigtermsEndsAsTheUninterruptedRun) {
 
 // A full disk, as a file-size limit (ulimit -f) that the snapshots outgrow mid-run: the run ends
 // with status 1 and a message naming the file, and the last good checkpoint (written every
-// second of wall time) is kept and restarts to the end.
+// 0.05 s of wall time: a GPU outgrew the limit within half a second) is kept and restarts to the end.
 TEST(Restart, FullDiskEndsWithItsMessageAndTheLastCheckpointRestarts) {
   const fs::path out = fs::temp_directory_path() / ("icedem_fulldisk_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string hsva =
       sourceDir() + "/cases/hsva/cone_v380.toml" + kShrink +
-      " --set run.end_time=0.5 --set run.snapshot_interval=0.002 --set run.checkpoint_interval=0.5";
+      " --set run.end_time=0.5 --set run.snapshot_interval=0.002 --set run.checkpoint_interval=0.05";
   const std::string cmd = "ulimit -f 1500; " + icedemBinary() + " run " + hsva + " -q -o " + out.string() + " > " +
                           (out.string() + ".log") + " 2>&1";
   const int raw = std::system(("sh -c '" + cmd + "'").c_str());

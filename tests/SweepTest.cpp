@@ -133,15 +133,20 @@ TEST(Sweep, ConeAnglesRunAsOneBatchWithTheLoadsEachGivesAlone) {
   ASSERT_TRUE(icedem::test::runQuiet(smallHsva() + " --set structure.upward_angle=70", alone));
   const std::string a = icedem::test::readFile(alone / "summary.json");
   const std::string b = icedem::test::readFile(out / rows[2][column(h, "folder")] / "summary.json");
-  // The batch and the lone run differ by round-off only: in FP64 the y components of the load
-  // (1e-10 N against 1e3 N along x, opposite signs) and never the x statistics' printed digits.
+  // The batch and the lone run differ by round-off only: in FP64 on a CPU the y components of the
+  // load (1e-10 N against 1e3 N along x, opposite signs) and never the x statistics' printed
+  // digits. On a GPU that round-off reaches the last printed digit of the x mean: measured
+  // 148.266844316 against 148.266844317 N on an H200 (7e-12 relative), within 1e-9.
   // With the incremental state stored in FP32 such a round-off difference can move a stored value
   // by one FP32 step (6e-8 relative): measured 1.3e-8 relative in F0, well within 1e-6.
   const bool fp32 = sizeof(icedem::StateReal) == 4;
+  const bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, icedem::MemSpace>::accessible;
   for (const char *key : {"F0_N", "Fb_N", "mean_N", "Fx_step_max_N", "bonds_intact"}) {
     const double x = icedem::test::jsonNumber(a, key), y = icedem::test::jsonNumber(b, key);
     if (fp32)
       EXPECT_NEAR(y, x, 1e-6 * std::abs(x)) << key;
+    else if (device)
+      EXPECT_NEAR(y, x, 1e-9 * std::abs(x)) << key;
     else
       EXPECT_DOUBLE_EQ(x, y) << key;
   }
@@ -177,12 +182,13 @@ TEST(Sweep, VariantsOfOtherLawsRunAsBatchesOfTheirOwnAndASweepGoesOn) {
 }
 
 // A sweep stopped by its wall limit keeps its checkpoint; the same command again continues the
-// batch from it to the end (a restart repeats the run bit for bit: Restart.*).
+// batch from it to the end (a restart repeats the run bit for bit: Restart.*). The limit, counted
+// from the process's start, is half a second: a GPU ran the whole sweep in 1.7 s.
 TEST(Sweep, AnInterruptedSweepGoesOnFromItsCheckpoint) {
   const fs::path out = fs::temp_directory_path() / "icedem_sweep_interrupted";
   fs::remove_all(out);
   const std::string args =
-      smallHsva() + " --vary structure.upward_angle=55,70 --wall-limit 2 -q --no-chart -o " + out.string();
+      smallHsva() + " --vary structure.upward_angle=55,70 --wall-limit 0.5 -q --no-chart -o " + out.string();
   const auto first = sweepCli(args);
   ASSERT_EQ(first.status, 4) << first.err;
   ASSERT_TRUE(fs::exists(out / "checkpoint.h5"));
