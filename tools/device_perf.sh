@@ -9,7 +9,7 @@
 # is left of the deadline.
 #   tools/device_perf.sh BUNDLE OUT [DEADLINE_SECONDS]      (default deadline 560 s)
 # ICEDEM_PERF_SIZES sets the bench's sizes (default 1e4,1e5,1e6,4e6); ICEDEM_PERF_CLOSING the
-# closing-kernel passes to compare (default "auto"; for example "reduce reduce_static"): the bench runs
+# closing-kernel passes to compare (default "auto"; for example "reduce reduce_teams"): the bench runs
 # each in turn, twice over (ICEDEM_PERF_ROUNDS), and ncu measures each, with the spread of the
 # multiprocessors' active cycles (the slowest, mean and fastest SM) beside the durations;
 # ICEDEM_PERF_HSVA=0 leaves out the HSVA runs. ICEDEM_PERF_BATCH=K adds the bench of K sheets
