@@ -333,7 +333,7 @@ template <class Law, int N> struct TeamClosingKernel {
 };
 
 /// \brief The team reduction's cut: `size` threads a team and `perTeam` particles a team. On a GPU
-/// one particle a thread in teams of 64 threads (a 1e4-particle sheet on 157 blocks, where the
+/// one particle a thread in teams of 64 threads (10 137 particles on 159 blocks, where the
 /// RangePolicy reduction takes 40 of 256), until the league reaches 1024 teams; beyond that each
 /// team takes more particles. On a CPU a team is one thread, 256 particles at a time.
 struct ClosingTeams {
