@@ -361,8 +361,7 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
   const auto teams = [&](auto n) {
     constexpr int N = decltype(n)::value;
     using Kernel = TeamClosingKernel<Law, N>;
-    constexpr bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
-    const ClosingTeams cut = closingTeamsFor(ps.nOwned, device);
+    const ClosingTeams cut = closingTeamsFor(ps.nOwned, kDeviceMemory);
     FixedClosingSums<N> sums;
     Kokkos::parallel_reduce("icedem::walls_water_kick", typename Kernel::Policy(cut.league, cut.size),
                             Kernel{k, ps.nOwned, cut.perTeam}, sums);

@@ -11,6 +11,8 @@ namespace icedem {
 
 using ExecSpace = Kokkos::DefaultExecutionSpace;
 using MemSpace = ExecSpace::memory_space;
+/// \brief Whether the engine's memory is a device's that the host cannot read (a GPU's).
+constexpr bool kDeviceMemory = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 /// \brief Every kernel is launched as light weight: on CUDA its functor (at most a few kB) goes to
 /// the device as the kernel's argument. Kokkos' default puts a functor of more than 512 bytes in
 /// constant memory, and before each such launch the host waits until the previous one has
@@ -92,8 +94,7 @@ constexpr int kTeamClosingBelow = 300000;
 /// at 1e6 and 4e6 it ran at 0.96-0.97x, and with four walls (a four-leg jacket) at 0.85x. Other
 /// cases and every CPU (the same speed there) take the one reduction.
 inline ClosingItems closingItemsFor(int owned, int walls) {
-  constexpr bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
-  return device && walls == 1 && owned < kTeamClosingBelow ? ClosingItems::ReduceTeams : ClosingItems::Reduce;
+  return kDeviceMemory && walls == 1 && owned < kTeamClosingBelow ? ClosingItems::ReduceTeams : ClosingItems::Reduce;
 }
 
 inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls) {

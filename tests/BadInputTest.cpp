@@ -243,7 +243,7 @@ TEST(BadInput, WallNamesAreUnique) {
 // "auto", 1600 B with force rows) and what is free.
 TEST(BadInput, RunLargerThanTheMemoryIsRefused) {
   const auto p = writeCase("huge.toml", std::string(kValid));
-  const bool gpu = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, icedem::MemSpace>::accessible;
+  const bool gpu = icedem::kDeviceMemory;
   // The incremental state in FP32 takes 372 B a particle less (6 bond slots x 7 reals, 16
   // contact slots x 3 and a wall's 3, 4 B each).
   const bool fp32 = sizeof(icedem::StateReal) == 4;

@@ -140,7 +140,7 @@ TEST(Sweep, ConeAnglesRunAsOneBatchWithTheLoadsEachGivesAlone) {
   // With the incremental state stored in FP32 such a round-off difference can move a stored value
   // by one FP32 step (6e-8 relative): measured 1.3e-8 relative in F0, well within 1e-6.
   const bool fp32 = sizeof(icedem::StateReal) == 4;
-  const bool device = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, icedem::MemSpace>::accessible;
+  const bool device = icedem::kDeviceMemory;
   for (const char *key : {"F0_N", "Fb_N", "mean_N", "Fx_step_max_N", "bonds_intact"}) {
     const double x = icedem::test::jsonNumber(a, key), y = icedem::test::jsonNumber(b, key);
     if (fp32)

@@ -48,7 +48,7 @@ void checkMemory(const std::vector<std::unique_ptr<CaseRun>> &cases, const Comm 
                       "plate.width) or larger particles (ice.diameter)");
   const double share = n / comm.size();
   // The device's memory is the host's on host backends (OpenMP, Serial): one budget for both.
-  const bool separateDevice = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+  const bool separateDevice = kDeviceMemory;
   // The engine takes the first case's kernel items (a batch shares its run settings).
   const bool fused = resolveKernelItems(kernelItemsNamed(cases.front()->config.run.kernelItems)) == KernelItems::Fused;
   const double perParticle = fused ? kFusedDeviceBytesPerParticle : kDeviceBytesPerParticle;
