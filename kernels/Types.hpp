@@ -71,8 +71,8 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
 }
 
 /// \brief How the closing kernel (walls, water, second half kick) gathers its sums: the wall
-/// forces in fixed point and the largest displacement. Both give the same integers, so the same
-/// result bit for bit; only the speed differs.
+/// forces in fixed point and the largest displacement. Every form gives the same integers, so the
+/// same result bit for bit; only the speed differs.
 enum class ClosingItems {
   Auto,   ///< the engine's choice by backend, size and walls (closingItemsFor); never passed to a kernel
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
