@@ -135,6 +135,82 @@ struct RowSink {
   }
 };
 
+/// \brief Newtons in fixed point (units of kForceQuantum), for the wall-force sums.
+KOKKOS_INLINE_FUNCTION long long quantizeForce(double f) { return llround(f / kForceQuantum); }
+
+/// \brief The force of wall k on particle i in contact c (a particle a, the wall b of infinite
+/// mass and no spin); updates the particle's tangential history against the wall.
+template <class Law>
+KOKKOS_INLINE_FUNCTION ContactForce wallForce(const ClosingSettings &s, const ParticleState &ps, const ContactState &cs,
+                                              int i, int k, const WallContact &c, const Vec3 &v, const Vec3 &w) {
+  const Vec3 vRel = s.motion.velocity[k] - (v + cross(w, c.lever * c.normal));
+  const ContactForce cf = evaluateContact<Law>(s.wallLaw, ps.radius(i), 0.0, ps.mass(i), c.normal, c.overlap, vRel,
+                                               load3(cs.wallHistory, i, k), s.dt, c.lever, 0.0);
+  store3(cs.wallHistory, i, k, cf.history);
+  return cf;
+}
+
+/// \brief The closing kernel's work on particle i: its water force, the walls' force and torque
+/// that `walls(x, v, w, fw, tw)` adds to fw and tw (called where there are walls), the second
+/// half kick, and the next drift's displacement into `sink`.
+template <class Sink, class Walls>
+KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const ClosingSettings &s, const int i,
+                                               const Sink &sink, const Walls &walls) {
+  const int flag = ps.flags(i);
+  if (flag == kFrozen) {
+    sink.nothing(s.nWalls); // no forces, no motion: nothing on a wall, no displacement
+    return;
+  }
+  const Vec3 x = load3(ps.x, i);
+  Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
+  Vec3 f = load3(ps.f, i), t = load3(ps.t, i);
+  if (s.water && flag == kFree) {
+    const WaterForce wf = waterForce(s.waterLaw, x, v, w, ps.radius(i));
+    f += wf.force;
+    t += wf.torque;
+  }
+  if (s.nWalls > 0) {
+    Vec3 fw, tw;
+    walls(x, v, w, fw, tw);
+    f += fw;
+    t += tw;
+  }
+  store3(ps.f, i, f);
+  store3(ps.t, i, t);
+
+  // Second half kick, then the position the next drift gives (the same arithmetic as
+  // integrateDrift), for the rebuild test of the next step; with s.drift, that drift itself.
+  Vec3 xNext = x;
+  if (flag == kFree) {
+    const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
+    if (s.kick) {
+      v = v + (0.5 * s.dt) * (invM * f + s.gravity);
+      w = w + (0.5 * s.dt * invI) * t;
+    }
+    if (s.drift) {
+      v = v + (0.5 * s.dt) * (invM * f + s.gravity);
+      w = w + (0.5 * s.dt * invI) * t;
+      xNext = x + s.dt * v;
+      store3(ps.x, i, xNext);
+    } else {
+      xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
+    }
+    if (s.kick) {
+      store3(ps.v, i, v);
+      store3(ps.w, i, w);
+    }
+  } else if (flag == kDriven) {
+    xNext = x + s.dt * s.driveVelocity;
+    if (s.drift) {
+      store3(ps.v, i, s.driveVelocity);
+      store3(ps.w, i, Vec3{});
+      store3(ps.x, i, xNext);
+    }
+  }
+  const Vec3 d = xNext - load3(ps.xRef, i);
+  sink.displacement(doubleBits(dot(d, d)));
+}
+
 template <class Law> struct ClosingKernel {
   /// 3 force sums per wall in fixed point, then the largest squared displacement as the bits of
   /// a non-negative double.
@@ -150,28 +226,14 @@ template <class Law> struct ClosingKernel {
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
     closingSumsJoin(dst, src, value_count);
   }
-  KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return llround(f / kForceQuantum); }
+  KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return quantizeForce(f); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
   }
   template <class Sink> KOKKOS_INLINE_FUNCTION void particle(const int i, const Sink &sink) const {
-    const int flag = ps.flags(i);
-    if (flag == kFrozen) {
-      sink.nothing(s.nWalls); // no forces, no motion: nothing on a wall, no displacement
-      return;
-    }
-    const Vec3 x = load3(ps.x, i);
-    Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
-    Vec3 f = load3(ps.f, i), t = load3(ps.t, i);
-    if (s.water && flag == kFree) {
-      const WaterForce wf = waterForce(s.waterLaw, x, v, w, ps.radius(i));
-      f += wf.force;
-      t += wf.torque;
-    }
-    if (s.nWalls > 0) {
+    closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
       const double r = ps.radius(i);
       const int id = ps.id(i);
-      Vec3 fw, tw;
       for (int k = 0; k < s.nWalls; ++k) {
         const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
         if (id < wall.idBegin || id >= wall.idEnd) {
@@ -184,52 +246,12 @@ template <class Law> struct ClosingKernel {
           sink.noWall(k);
           continue;
         }
-        // Operand a is the particle, b the wall (infinite mass, no spin).
-        const Vec3 vRel = s.motion.velocity[k] - (v + cross(w, c.lever * c.normal));
-        const ContactForce cf = evaluateContact<Law>(s.wallLaw, r, 0.0, ps.mass(i), c.normal, c.overlap, vRel,
-                                                     load3(cs.wallHistory, i, k), s.dt, c.lever, 0.0);
-        store3(cs.wallHistory, i, k, cf.history);
+        const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
         fw += cf.forceOnA;
         tw += cf.torqueOnA;
         sink.wall(k, -quantize(cf.forceOnA.x), -quantize(cf.forceOnA.y), -quantize(cf.forceOnA.z));
       }
-      f += fw;
-      t += tw;
-    }
-    store3(ps.f, i, f);
-    store3(ps.t, i, t);
-
-    // Second half kick, then the position the next drift gives (the same arithmetic as
-    // integrateDrift), for the rebuild test of the next step; with s.drift, that drift itself.
-    Vec3 xNext = x;
-    if (flag == kFree) {
-      const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
-      if (s.kick) {
-        v = v + (0.5 * s.dt) * (invM * f + s.gravity);
-        w = w + (0.5 * s.dt * invI) * t;
-      }
-      if (s.drift) {
-        v = v + (0.5 * s.dt) * (invM * f + s.gravity);
-        w = w + (0.5 * s.dt * invI) * t;
-        xNext = x + s.dt * v;
-        store3(ps.x, i, xNext);
-      } else {
-        xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
-      }
-      if (s.kick) {
-        store3(ps.v, i, v);
-        store3(ps.w, i, w);
-      }
-    } else if (flag == kDriven) {
-      xNext = x + s.dt * s.driveVelocity;
-      if (s.drift) {
-        store3(ps.v, i, s.driveVelocity);
-        store3(ps.w, i, Vec3{});
-        store3(ps.x, i, xNext);
-      }
-    }
-    const Vec3 d = xNext - load3(ps.xRef, i);
-    sink.displacement(doubleBits(dot(d, d)));
+    });
   }
 };
 
@@ -303,6 +325,196 @@ inline void sumClosingRows(const ClosingRows &rows, int n, int count, const Clos
       else if (v > packed[c])
         packed[c] = v;
     }
+}
+
+/// \brief The particles within reach of a wall (ClosingItems::WallList), for the wall forces to
+/// be evaluated on them alone: built at every contact-list rebuild and whenever a wall has moved
+/// by more than half the Verlet skin since the list was built (buildWallList), with a reach of
+/// 1.5 skins. Between two rebuilds of the contact list a particle stays within half a skin of its
+/// reference position, so it moves by at most one skin from where the list saw it; with the wall's
+/// half skin, a particle left out stays clear of the wall until the list is built again.
+struct WallList {
+  IntView slot;                            ///< per owned particle: its entry, -1 where no wall is within reach
+  IntView index;                           ///< per entry: the particle
+  Kokkos::View<unsigned *, MemSpace> mask; ///< per entry: bit k where wall k is within reach
+  Vec3View force, torque;                  ///< per entry: this step's force and torque of the walls on it
+  int count = 0;
+};
+
+/// \brief The list's scan over the owned particles: a particle's entry is the number of listed
+/// particles before it. A particle's history against a wall beyond reach is set to zero, as the
+/// closing kernel does where a particle does not touch a wall; frozen particles are left out and
+/// left alone (the closing kernel does not touch them either).
+struct WallListScan {
+  using value_type = int;
+  ParticleState ps;
+  ContactState cs;
+  WallView walls;
+  WallMotion motion;
+  WallList list;
+  int nWalls;
+  double reach;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, int &entry, const bool final) const {
+    unsigned mask = 0;
+    if (ps.flags(i) != kFrozen) {
+      const Vec3 x = load3(ps.x, i);
+      const double r = ps.radius(i);
+      const int id = ps.id(i);
+      for (int k = 0; k < nWalls; ++k) {
+        const Wall &wall = walls(k);
+        if (id < wall.idBegin || id >= wall.idEnd)
+          continue;
+        if (withinReach(wall, wall.point + motion.offset[k], x, r, reach))
+          mask |= 1u << k;
+        else if (final)
+          store3(cs.wallHistory, i, k, Vec3{});
+      }
+    }
+    if (final) {
+      list.slot(i) = mask != 0 ? entry : -1;
+      if (mask != 0 && entry < int(list.index.extent(0))) {
+        list.index(entry) = i;
+        list.mask(entry) = mask;
+      }
+    }
+    if (mask != 0)
+      ++entry;
+  }
+};
+
+/// \brief Builds `list` over the owned particles for walls at their `motion` offsets (grows its
+/// arrays as needed; one host round trip).
+inline void buildWallList(const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                          const WallMotion &motion, int nWalls, double reach, WallList &list) {
+  if (int(list.slot.extent(0)) < ps.nOwned)
+    list.slot = IntView(Kokkos::view_alloc("icedem::wall_list_slot", Kokkos::WithoutInitializing),
+                        ps.nOwned + ps.nOwned / 8 + 1);
+  for (;;) {
+    int total = 0;
+    Kokkos::parallel_scan("icedem::wall_list", RangePolicy(0, ps.nOwned),
+                          WallListScan{ps, cs, walls, motion, list, nWalls, reach}, total);
+    if (total <= int(list.index.extent(0))) {
+      list.count = total;
+      return;
+    }
+    const int cap = total + total / 4 + 64;
+    list.index = IntView(Kokkos::view_alloc("icedem::wall_list_index", Kokkos::WithoutInitializing), cap);
+    list.mask = Kokkos::View<unsigned *, MemSpace>(
+        Kokkos::view_alloc("icedem::wall_list_mask", Kokkos::WithoutInitializing), cap);
+    list.force = Vec3View(Kokkos::view_alloc("icedem::wall_list_force", Kokkos::WithoutInitializing), cap);
+    list.torque = Vec3View(Kokkos::view_alloc("icedem::wall_list_torque", Kokkos::WithoutInitializing), cap);
+  }
+}
+
+/// \brief The walls' forces on the listed particles ("icedem::walls"): each entry's force and
+/// torque summed over its walls in wall order (as the one-pass kernel sums them), and the reaction
+/// on every wall in fixed point (3 sums a wall).
+template <class Law> struct ListedWallForces {
+  using value_type = long long[];
+  unsigned value_count; ///< 3 per wall
+  ParticleState ps;
+  ContactState cs;
+  WallView walls;
+  ClosingSettings s;
+  WallList list;
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
+    for (unsigned k = 0; k < value_count; ++k)
+      v[k] = 0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    for (unsigned k = 0; k < value_count; ++k)
+      dst[k] += src[k];
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int e, value_type out) const {
+    const int i = list.index(e);
+    Vec3 fw, tw;
+    if (ps.flags(i) != kFrozen) {
+      const Vec3 x = load3(ps.x, i), v = load3(ps.v, i), w = load3(ps.w, i);
+      const double r = ps.radius(i);
+      const unsigned mask = list.mask(e);
+      for (int k = 0; k < s.nWalls; ++k) {
+        if (!((mask >> k) & 1u))
+          continue;
+        const Wall &wall = walls(k);
+        const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
+        if (c.overlap <= 0.0) {
+          store3(cs.wallHistory, i, k, Vec3{});
+          continue;
+        }
+        const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
+        fw += cf.forceOnA;
+        tw += cf.torqueOnA;
+        out[3 * k + 0] -= quantizeForce(cf.forceOnA.x);
+        out[3 * k + 1] -= quantizeForce(cf.forceOnA.y);
+        out[3 * k + 2] -= quantizeForce(cf.forceOnA.z);
+      }
+    }
+    store3(list.force, e, fw);
+    store3(list.torque, e, tw);
+  }
+};
+
+/// \brief Where the listed closing kernel puts a particle's share: only its displacement (the
+/// walls' reactions are summed by ListedWallForces).
+struct MaxSink {
+  long long &largest;
+  KOKKOS_INLINE_FUNCTION void wall(int, long long, long long, long long) const {}
+  KOKKOS_INLINE_FUNCTION void noWall(int) const {}
+  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const {
+    if (d2 > largest)
+      largest = d2;
+  }
+  KOKKOS_INLINE_FUNCTION void nothing(int) const {}
+};
+
+/// \brief The closing kernel without the wall contacts ("icedem::water_kick"): water, the listed
+/// wall force and torque of the particle's entry, the kick; reduces the largest squared
+/// displacement (the bits of a non-negative double).
+struct ListedClosingKernel {
+  using value_type = long long;
+  ParticleState ps;
+  ClosingSettings s;
+  WallList list;
+  KOKKOS_INLINE_FUNCTION void init(value_type &v) const { v = 0; }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type &dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type &src) const {
+    if (src > dst)
+      dst = src;
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type &largest) const {
+    closeParticle(ps, s, i, MaxSink{largest}, [&](const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw) {
+      const int e = list.slot(i);
+      if (e >= 0) {
+        fw = load3(list.force, e);
+        tw = load3(list.torque, e);
+      }
+    });
+  }
+};
+
+/// \brief The closing kernel as the wall forces on the listed particles, then the rest over all
+/// particles (ClosingItems::WallList): both reduce into `sums` on the device (3 per wall, then the
+/// displacement), which one copy brings to `host` and `packed`. The same integers as closeStep.
+template <class Law>
+void closeStepListed(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                     const ClosingSettings &settings, const WallList &list, const Kokkos::View<long long *, MemSpace> &sums,
+                     const Kokkos::View<long long *, MemSpace>::HostMirror &host, long long *packed) {
+  const int nw = settings.nWalls;
+  if (nw > 0) {
+    const auto wallSums = Kokkos::subview(sums, std::make_pair(0, 3 * nw));
+    if (list.count > 0)
+      Kokkos::parallel_reduce("icedem::walls", RangePolicy(0, list.count),
+                              ListedWallForces<Law>{unsigned(3 * nw), ps, cs, walls, settings, list}, wallSums);
+    else
+      Kokkos::deep_copy(wallSums, 0);
+  }
+  Kokkos::parallel_reduce("icedem::water_kick", RangePolicy(0, ps.nOwned), ListedClosingKernel{ps, settings, list},
+                          Kokkos::subview(sums, 3 * nw));
+  const auto used = std::make_pair(0, 3 * nw + 1);
+  Kokkos::deep_copy(Kokkos::subview(host, used), Kokkos::subview(sums, used));
+  for (int c = 0; c <= 3 * nw; ++c)
+    packed[c] = host(c);
 }
 
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall

@@ -82,6 +82,9 @@ enum class ClosingItems {
   /// (3 sums a wall + 1; teams of 64 threads on a GPU, joined by warp shuffles, one particle a
   /// thread up to 1024 teams); other wall counts as Reduce
   ReduceTeams,
+  /// Two kernels: the wall forces on the particles within reach of a wall alone (a list built with
+  /// the contact list), then water and kick over all particles without the wall code
+  WallList,
 };
 
 /// \brief Below this many owned particles a GPU's closing kernel with one wall is the team reduction.
@@ -101,12 +104,13 @@ inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls
   return items == ClosingItems::Auto ? closingItemsFor(owned, walls) : items;
 }
 
-/// \brief The passes named "auto", "reduce", "split" or "reduce_teams" (as run.closing_kernel and
+/// \brief The passes named "auto", "reduce", "split", "reduce_teams" or "wall_list" (as run.closing_kernel and
 /// `icedem bench --closing` spell them; the case file and the command line check the name).
 inline ClosingItems closingItemsNamed(const std::string &name) {
   return name == "reduce"         ? ClosingItems::Reduce
          : name == "split"        ? ClosingItems::Split
          : name == "reduce_teams" ? ClosingItems::ReduceTeams
+         : name == "wall_list"    ? ClosingItems::WallList
                                   : ClosingItems::Auto;
 }
 

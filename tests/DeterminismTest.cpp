@@ -231,11 +231,13 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=wall_list", out / "wall_list"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_teams"}) {
+  for (const char *form : {"split", "reduce_teams", "wall_list"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
-    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
+    for (const char *name :
+         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
       EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
     EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q")) << form;
     EXPECT_EQ(loads, test::readFile(out / form / "loads.csv")) << form;
@@ -267,18 +269,43 @@ TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
                                    "run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
+  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=wall_list", out / "wall_list"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  const auto b = readCheckpoint((out / "reduce_teams" / "checkpoint.h5").string());
-  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/wall_history", "engine/wall_force"})
-    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  for (const char *form : {"reduce_teams", "wall_list"}) {
+    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
+    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
+      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
+  }
   EXPECT_EQ(a.d("engine/wall_force").size(), 12u) << "four walls";
   for (int k = 1; k <= 4; ++k) {
     const std::string sheet = "sheet" + std::to_string(k);
     const std::string loads = test::readFile(out / "reduce" / sheet / "loads.csv");
     EXPECT_FALSE(loads.empty()) << sheet;
     EXPECT_EQ(loads, test::readFile(out / "reduce_teams" / sheet / "loads.csv")) << sheet;
+    EXPECT_EQ(loads, test::readFile(out / "wall_list" / sheet / "loads.csv")) << sheet;
     EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / sheet / "summary.json"), "Fx_step_max_N"), 1.0)
         << sheet << ": the cone is in the ice";
   }
+  fs::remove_all(out);
+}
+
+// The wall list under a moving wall: the loading roller of the three-point bending test travels
+// 6 mm in 0.06 s, three half skins of its 20 mm spheres (the skin is 4 mm: the list is built
+// again each time the roller has moved 2 mm) and presses into the beam (61 N at the end); the run
+// with the walls' forces evaluated on the listed particles alone ends as the one reduction does,
+// bit for bit, its loads too.
+TEST(Determinism, WallListFollowsMovingWalls) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_wall_list_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string beam = test::sourceDir() + "/cases/bending/beam.toml --set run.end_time=0.06 --set "
+                                               "run.snapshot_interval=0";
+  ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=reduce", out / "reduce"));
+  ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=wall_list", out / "wall_list"));
+  const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
+  const auto b = readCheckpoint((out / "wall_list" / "checkpoint.h5").string());
+  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
+  EXPECT_EQ(test::readFile(out / "reduce" / "loads.csv"), test::readFile(out / "wall_list" / "loads.csv"));
   fs::remove_all(out);
 }

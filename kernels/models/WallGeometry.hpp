@@ -135,4 +135,22 @@ KOKKOS_INLINE_FUNCTION WallContact wallContact(const Wall &w, const Vec3 &point,
   return c;
 }
 
+/// \brief Whether a sphere (centre x, radius r) comes within `reach` of wall w at `point`: the
+/// sphere grown by `reach` touches the wall grown by `reach` along a cylinder's axis. The signed
+/// distance to a wall that only translates changes by at most the relative displacement, so a
+/// sphere beyond reach stays clear of the wall while it and the wall together move less than
+/// `reach`.
+KOKKOS_INLINE_FUNCTION bool withinReach(const Wall &w, const Vec3 &point, const Vec3 &x, double r, double reach) {
+  if (w.type == WallType::Cylinder && w.halfLength > 0.0) {
+    const Vec3 q = x - point;
+    const double h = dot(q, w.axis);
+    if (fabsd(h) > w.halfLength + reach)
+      return false;
+    const Vec3 radial = q - h * w.axis;
+    const double dist = norm(radial);
+    return dist > 0.0 && r + reach + w.radius - dist > 0.0;
+  }
+  return wallContact(w, point, x, r + reach).overlap > 0.0;
+}
+
 } // namespace icedem

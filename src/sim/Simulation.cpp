@@ -231,6 +231,7 @@ void Simulation::rebuildContacts(bool sort) {
     }
     contacts_ = fresh;
     setReferencePositions(particles_);
+    wallListStale_ = true;
   });
   ++rebuilds_;
 }
@@ -281,9 +282,32 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
       closingPartialsHost_ = Kokkos::create_mirror_view(closingPartials_);
     }
   }
+  const ClosingItems form = resolveClosingItems(closing_, particles_.nOwned, nWalls_);
+  if (form == ClosingItems::WallList) {
+    if (int(closingSums_.extent(0)) != 3 * nWalls_ + 1) {
+      closingSums_ = Kokkos::View<long long *, MemSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
+      closingSumsHost_ = Kokkos::create_mirror_view(closingSums_);
+    }
+    // The list is built again after a reordering and when a wall has moved by half a skin since.
+    const double half2 = 0.25 * params_.skin * params_.skin;
+    bool moved = false;
+    for (int k = 0; k < nWalls_; ++k) {
+      const Vec3 d = motion_.offset[k] - wallListOffset_[k];
+      moved = moved || dot(d, d) > half2;
+    }
+    if (nWalls_ > 0 && (wallListStale_ || moved))
+      timers_.time("icedem::wall_list", [&] {
+        buildWallList(particles_, contacts_, walls_, motion_, nWalls_, 1.5 * params_.skin, wallList_);
+        for (int k = 0; k < nWalls_; ++k)
+          wallListOffset_[k] = motion_.offset[k];
+        wallListStale_ = false;
+      });
+  }
   timers_.time("icedem::walls_water_kick", [&] {
     withContactLaw(params_.contactModel, [&](auto law) {
-      if (closing_ == ClosingItems::Split)
+      if (form == ClosingItems::WallList)
+        closeStepListed(law, particles_, contacts_, walls_, s, wallList_, closingSums_, closingSumsHost_, packed);
+      else if (closing_ == ClosingItems::Split)
         closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
                        packed);
       else
@@ -443,6 +467,7 @@ void Simulation::loadState(const CheckpointData &in, const std::string &prefix) 
   sorts_ = counters.at(3);
   lastSortStep_ = counters.at(4);
   wallForce_ = in.d(p + "wall_force");
+  wallListStale_ = true;
   const auto &motion = in.d(p + "wall_motion");
   const auto &external = in.i(p + "wall_external_motion");
   for (int k = 0; k < nWalls_; ++k) {
@@ -463,6 +488,11 @@ long long Simulation::stateBytes() const {
     add(*v);
   add(closingRows_);
   add(closingPartials_);
+  for (const auto *v : {&wallList_.slot, &wallList_.index})
+    add(*v);
+  add(wallList_.mask);
+  add(wallList_.force);
+  add(wallList_.torque);
   return total;
 }
 
