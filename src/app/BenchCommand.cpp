@@ -41,9 +41,11 @@ std::string csvQuoted(const std::string &text) {
 /// lower-id particle: half the intact rows) and writes its state and its force and torque into
 /// both rows; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row is
 /// evaluated from its own particle and writes only its own state, and no bond forces go through
-/// memory.
+/// memory. With the wall list (ClosingItems::WallList) a particle reads its list entry instead of
+/// its wall histories; the listed particles' wall work is left out (a small fraction of a sheet).
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
-                               bool fused, bool closingSplit, bool fusedDrift) {
+                               bool fused, ClosingItems closingForm, bool fusedDrift) {
+  const bool closingSplit = closingForm == ClosingItems::Split;
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R; // shear, bending, twist
   // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
@@ -61,8 +63,9 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
   const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R               // count; partner; history r+w
                           + (fused ? 0.0 : rows + intactBondsPerParticle * 48)    // the rows' force and torque
                           + 2 * 24;                                               // f t
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + walls * 2 * 3 * R // state, xRef; f t v w; wall history
-                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0);      // the split pass's rows w+r
+  const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState           // state, xRef; f t v w; walls
+                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0);        // the split pass's rows w+r
   return drift + bonds + contacts + closing;
 }
 
@@ -210,7 +213,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
       const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
                                                      o.batch, sim.kernelItems() == KernelItems::Fused,
-                                                     sim.closingItems() == ClosingItems::Split, params.fusedDrift);
+                                                     resolveClosingItems(sim.closingItems(), int(n), o.batch),
+                                                     params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;
