@@ -338,6 +338,8 @@ struct WallList {
   IntView index;                           ///< per entry: the particle
   Kokkos::View<unsigned *, MemSpace> mask; ///< per entry: bit k where wall k is within reach
   Vec3View force, torque;                  ///< per entry: this step's force and torque of the walls on it
+  /// per entry: the particle's fixed-point force on each wall (3 a wall, 0 where it does not touch)
+  Kokkos::View<long long **, Kokkos::LayoutRight, MemSpace> reaction;
   int count = 0;
 };
 
@@ -403,119 +405,79 @@ inline void buildWallList(const ParticleState &ps, const ContactState &cs, const
         Kokkos::view_alloc("icedem::wall_list_mask", Kokkos::WithoutInitializing), cap);
     list.force = Vec3View(Kokkos::view_alloc("icedem::wall_list_force", Kokkos::WithoutInitializing), cap);
     list.torque = Vec3View(Kokkos::view_alloc("icedem::wall_list_torque", Kokkos::WithoutInitializing), cap);
+    list.reaction = Kokkos::View<long long **, Kokkos::LayoutRight, MemSpace>(
+        Kokkos::view_alloc("icedem::wall_list_reaction", Kokkos::WithoutInitializing), cap, 3 * nWalls);
   }
 }
 
 /// \brief The walls' forces on the listed particles ("icedem::walls"): each entry's force and
-/// torque summed over its walls in wall order (as the one-pass kernel sums them), and the reaction
-/// on every wall in fixed point (3 sums a wall).
+/// torque summed over its walls in wall order (as the one-pass kernel sums them), and its reaction
+/// on every wall in fixed point, for the closing kernel that follows to add up.
 template <class Law> struct ListedWallForces {
-  using value_type = long long[];
-  unsigned value_count; ///< 3 per wall
   ParticleState ps;
   ContactState cs;
   WallView walls;
   ClosingSettings s;
   WallList list;
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const {
-    for (unsigned k = 0; k < value_count; ++k)
-      v[k] = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    for (unsigned k = 0; k < value_count; ++k)
-      dst[k] += src[k];
-  }
-  KOKKOS_INLINE_FUNCTION void operator()(const int e, value_type out) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const int e) const {
     const int i = list.index(e);
     Vec3 fw, tw;
-    if (ps.flags(i) != kFrozen) {
-      const Vec3 x = load3(ps.x, i), v = load3(ps.v, i), w = load3(ps.w, i);
-      const double r = ps.radius(i);
-      const unsigned mask = list.mask(e);
-      for (int k = 0; k < s.nWalls; ++k) {
-        if (!((mask >> k) & 1u))
-          continue;
+    const unsigned mask = ps.flags(i) != kFrozen ? list.mask(e) : 0u;
+    const Vec3 x = load3(ps.x, i), v = load3(ps.v, i), w = load3(ps.w, i);
+    const double r = ps.radius(i);
+    for (int k = 0; k < s.nWalls; ++k) {
+      long long q[3] = {0, 0, 0};
+      if ((mask >> k) & 1u) {
         const Wall &wall = walls(k);
         const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
         if (c.overlap <= 0.0) {
           store3(cs.wallHistory, i, k, Vec3{});
-          continue;
+        } else {
+          const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
+          fw += cf.forceOnA;
+          tw += cf.torqueOnA;
+          q[0] = -quantizeForce(cf.forceOnA.x);
+          q[1] = -quantizeForce(cf.forceOnA.y);
+          q[2] = -quantizeForce(cf.forceOnA.z);
         }
-        const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
-        fw += cf.forceOnA;
-        tw += cf.torqueOnA;
-        out[3 * k + 0] -= quantizeForce(cf.forceOnA.x);
-        out[3 * k + 1] -= quantizeForce(cf.forceOnA.y);
-        out[3 * k + 2] -= quantizeForce(cf.forceOnA.z);
       }
+      for (int c = 0; c < 3; ++c)
+        list.reaction(e, 3 * k + c) = q[c];
     }
     store3(list.force, e, fw);
     store3(list.torque, e, tw);
   }
 };
 
-/// \brief Where the listed closing kernel puts a particle's share: only its displacement (the
-/// walls' reactions are summed by ListedWallForces).
-struct MaxSink {
-  long long &largest;
-  KOKKOS_INLINE_FUNCTION void wall(int, long long, long long, long long) const {}
-  KOKKOS_INLINE_FUNCTION void noWall(int) const {}
-  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const {
-    if (d2 > largest)
-      largest = d2;
-  }
-  KOKKOS_INLINE_FUNCTION void nothing(int) const {}
-};
-
-/// \brief The closing kernel without the wall contacts ("icedem::water_kick"): water, the listed
-/// wall force and torque of the particle's entry, the kick; reduces the largest squared
-/// displacement (the bits of a non-negative double).
+/// \brief The closing kernel without the wall contacts ("icedem::water_kick"), over all
+/// particles: water, the wall force, torque and reactions of the particle's list entry, the kick;
+/// the same sums as ClosingKernel (3 a wall, then the largest squared displacement).
 struct ListedClosingKernel {
-  using value_type = long long;
+  using value_type = long long[];
+  unsigned value_count; ///< 3 per wall + 1
   ParticleState ps;
   ClosingSettings s;
   WallList list;
-  KOKKOS_INLINE_FUNCTION void init(value_type &v) const { v = 0; }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type &dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type &src) const {
-    if (src > dst)
-      dst = src;
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    closingSumsJoin(dst, src, value_count);
   }
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type &largest) const {
-    closeParticle(ps, s, i, MaxSink{largest}, [&](const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw) {
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
+    particle(i, ReduceSink{out, value_count - 1});
+  }
+  template <class Sink> KOKKOS_INLINE_FUNCTION void particle(const int i, const Sink &sink) const {
+    closeParticle(ps, s, i, sink, [&](const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw) {
       const int e = list.slot(i);
-      if (e >= 0) {
-        fw = load3(list.force, e);
-        tw = load3(list.torque, e);
-      }
+      if (e < 0)
+        return;
+      fw = load3(list.force, e);
+      tw = load3(list.torque, e);
+      for (int k = 0; k < s.nWalls; ++k)
+        sink.wall(k, list.reaction(e, 3 * k), list.reaction(e, 3 * k + 1), list.reaction(e, 3 * k + 2));
     });
   }
 };
-
-/// \brief The closing kernel as the wall forces on the listed particles, then the rest over all
-/// particles (ClosingItems::WallList): both reduce into `sums` on the device (3 per wall, then the
-/// displacement), which one copy brings to `host` and `packed`. The same integers as closeStep.
-template <class Law>
-void closeStepListed(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                     const ClosingSettings &settings, const WallList &list, const Kokkos::View<long long *, MemSpace> &sums,
-                     const Kokkos::View<long long *, MemSpace>::HostMirror &host, long long *packed) {
-  const int nw = settings.nWalls;
-  if (nw > 0) {
-    const auto wallSums = Kokkos::subview(sums, std::make_pair(0, 3 * nw));
-    if (list.count > 0)
-      Kokkos::parallel_reduce("icedem::walls", RangePolicy(0, list.count),
-                              ListedWallForces<Law>{unsigned(3 * nw), ps, cs, walls, settings, list}, wallSums);
-    else
-      Kokkos::deep_copy(wallSums, 0);
-  }
-  Kokkos::parallel_reduce("icedem::water_kick", RangePolicy(0, ps.nOwned), ListedClosingKernel{ps, settings, list},
-                          Kokkos::subview(sums, 3 * nw));
-  const auto used = std::make_pair(0, 3 * nw + 1);
-  Kokkos::deep_copy(Kokkos::subview(host, used), Kokkos::subview(sums, used));
-  for (int c = 0; c <= 3 * nw; ++c)
-    packed[c] = host(c);
-}
 
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall
 /// + 1), for ClosingItems::ReduceTeams.
@@ -526,11 +488,12 @@ template <int N> struct FixedClosingSums { long long v[N]; };
 /// reduces a RangePolicy's values through shared memory whatever their type and gives it at most
 /// as many blocks as a block has threads; a TeamPolicy's values of static size it joins by warp
 /// shuffles, over as many blocks as the league has teams. Each thread sums the particles
-/// base + rank, base + rank + size, ... of its team's run of `perTeam`.
-template <class Law, int N> struct TeamClosingKernel {
+/// base + rank, base + rank + size, ... of its team's run of `perTeam`. `Inner` is the per-particle
+/// kernel (ClosingKernel, or ListedClosingKernel after the listed wall forces).
+template <class Inner, int N> struct TeamClosingKernel {
   using value_type = FixedClosingSums<N>;
   using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
-  ClosingKernel<Law> k;
+  Inner k;
   int n, perTeam;
   KOKKOS_INLINE_FUNCTION void init(value_type &sums) const { closingSumsInit(sums.v, N); }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type &dst,
@@ -559,33 +522,56 @@ inline ClosingTeams closingTeamsFor(int n, bool device) {
   return {kSize, per, std::max(1, (n + per - 1) / per)};
 }
 
+/// \brief The closing reduction of per-particle kernel `k` (ClosingKernel or
+/// ListedClosingKernel, its sums 3 a wall + 1) under `label`: over teams with its sums a value of
+/// fixed size where `teams` is set and the walls are 1 (a single structure) or 4 (a four-leg jacket
+/// or four single structures as a batch), otherwise one RangePolicy reduction of a runtime-sized
+/// array. The same integers either way.
+template <class Inner>
+void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *packed) {
+  const auto overTeams = [&](auto n) {
+    constexpr int N = decltype(n)::value;
+    using Kernel = TeamClosingKernel<Inner, N>;
+    const ClosingTeams cut = closingTeamsFor(nOwned, kDeviceMemory);
+    FixedClosingSums<N> sums;
+    Kokkos::parallel_reduce(label, typename Kernel::Policy(cut.league, cut.size), Kernel{k, nOwned, cut.perTeam},
+                            sums);
+    for (int c = 0; c < N; ++c)
+      packed[c] = sums.v[c];
+  };
+  if (teams && nWalls == 1)
+    overTeams(std::integral_constant<int, 4>{});
+  else if (teams && nWalls == 4)
+    overTeams(std::integral_constant<int, 13>{});
+  else
+    Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k, packed);
+}
+
 /// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
 /// kForceQuantum), then the bits of the largest squared displacement since the last build that
 /// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce or
 /// ClosingItems::ReduceTeams (the same sums as a fixed-size value reduced over teams, with one
-/// wall, a single structure, or four, a four-leg jacket or four single structures as a batch;
-/// otherwise as Reduce): the same integers either way.
+/// wall or four; otherwise as Reduce): the same integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                const ClosingSettings &settings, ClosingItems form, long long *packed) {
-  const unsigned count = unsigned(3 * settings.nWalls + 1);
-  ClosingKernel<Law> k{count, ps, cs, walls, settings};
-  const auto teams = [&](auto n) {
-    constexpr int N = decltype(n)::value;
-    using Kernel = TeamClosingKernel<Law, N>;
-    const ClosingTeams cut = closingTeamsFor(ps.nOwned, kDeviceMemory);
-    FixedClosingSums<N> sums;
-    Kokkos::parallel_reduce("icedem::walls_water_kick", typename Kernel::Policy(cut.league, cut.size),
-                            Kernel{k, ps.nOwned, cut.perTeam}, sums);
-    for (int c = 0; c < N; ++c)
-      packed[c] = sums.v[c];
-  };
-  if (form == ClosingItems::ReduceTeams && settings.nWalls == 1)
-    teams(std::integral_constant<int, 4>{});
-  else if (form == ClosingItems::ReduceTeams && settings.nWalls == 4)
-    teams(std::integral_constant<int, 13>{});
-  else
-    Kokkos::parallel_reduce("icedem::walls_water_kick", RangePolicy(0, ps.nOwned), k, packed);
+  const ClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings};
+  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, packed);
+}
+
+/// \brief The closing kernel as the wall forces on the listed particles alone (a parallel_for,
+/// "icedem::walls"), then the rest over all particles without the wall code
+/// ("icedem::water_kick"), which adds the listed reactions up (ClosingItems::WallList): the same
+/// integers in `packed` as closeStep. On a GPU the second pass is the team reduction where the
+/// walls are 1 or 4.
+template <class Law>
+void closeStepListed(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                     const ClosingSettings &settings, const WallList &list, long long *packed) {
+  if (settings.nWalls > 0 && list.count > 0)
+    Kokkos::parallel_for("icedem::walls", RangePolicy(0, list.count),
+                         ListedWallForces<Law>{ps, cs, walls, settings, list});
+  const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list};
+  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, packed);
 }
 
 /// \brief The same in two passes (ClosingItems::Split): the per-particle work as a parallel_for

@@ -284,10 +284,6 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   }
   const ClosingItems form = resolveClosingItems(closing_, particles_.nOwned, nWalls_);
   if (form == ClosingItems::WallList) {
-    if (int(closingSums_.extent(0)) != 3 * nWalls_ + 1) {
-      closingSums_ = Kokkos::View<long long *, MemSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
-      closingSumsHost_ = Kokkos::create_mirror_view(closingSums_);
-    }
     // The list is built again after a reordering and when a wall has moved by half a skin since.
     const double half2 = 0.25 * params_.skin * params_.skin;
     bool moved = false;
@@ -306,7 +302,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   timers_.time("icedem::walls_water_kick", [&] {
     withContactLaw(params_.contactModel, [&](auto law) {
       if (form == ClosingItems::WallList)
-        closeStepListed(law, particles_, contacts_, walls_, s, wallList_, closingSums_, closingSumsHost_, packed);
+        closeStepListed(law, particles_, contacts_, walls_, s, wallList_, packed);
       else if (closing_ == ClosingItems::Split)
         closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
                        packed);
@@ -493,6 +489,7 @@ long long Simulation::stateBytes() const {
   add(wallList_.mask);
   add(wallList_.force);
   add(wallList_.torque);
+  add(wallList_.reaction);
   return total;
 }
 

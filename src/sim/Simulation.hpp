@@ -228,8 +228,6 @@ private:
   WallList wallList_;                          ///< ClosingItems::WallList: the particles within reach of a wall
   bool wallListStale_ = true;                  ///< built before the next wall forces (the particles were reordered)
   Vec3 wallListOffset_[kMaxWalls];             ///< the walls' offsets when the list was built
-  Kokkos::View<long long *, MemSpace> closingSums_; ///< its sums on the device, and their host copy
-  Kokkos::View<long long *, MemSpace>::HostMirror closingSumsHost_;
   ParticleState particles_;
   BondState bonds_;
   ContactState contacts_;
