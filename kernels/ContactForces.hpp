@@ -4,6 +4,7 @@
 /// particle's bond forces (its rows, summed in slot order) plus its contact forces.
 #include "BondForces.hpp"
 #include "State.hpp"
+#include "WallForces.hpp"
 #include "models/ContactLaw.hpp"
 
 namespace icedem {
@@ -66,7 +67,8 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState
 
 /// \brief One particle's force and torque (device code): its bonds summed in slot order, either
 /// from its rows' forces (the bond kernel has run) or, Fused, evaluated from its own end
-/// (ownSideBondForces), then its touching candidates in slot order; written to f and t.
+/// (ownSideBondForces), then its touching candidates in slot order; written to f and t. Fused, the
+/// items past the owned particles are the wall list's entries (ListedWallForces).
 template <class Law, bool Fused> struct ParticleForces {
   ParticleState ps;
   BondState bs;
@@ -74,8 +76,15 @@ template <class Law, bool Fused> struct ParticleForces {
   BondLaw bondLaw;
   ContactLaw law;
   double dt;
+  ListedWallForces<Law> walls; ///< Fused: the wall list's entries, items nOwned on
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if constexpr (Fused) {
+      if (i >= ps.nOwned) {
+        walls(i - ps.nOwned);
+        return;
+      }
+    }
     Vec3 fb, tb, f, t;
     if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
       store3(ps.f, i, f);
@@ -108,19 +117,24 @@ template <class Law>
 void computeContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                           const ContactLaw &law, double dt) {
   Kokkos::parallel_for("icedem::contacts", RangePolicy(0, ps.nOwned),
-                       ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt});
+                       ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{}});
 }
 
 /// \brief Bond and contact forces of every owned particle in one kernel (KernelItems::Fused,
 /// "icedem::bonds_contacts"), one item per particle: its intact bonds evaluated from its own row
 /// (ownSideBondForces: each bond from both ends, each end writing only its own row, so no bond
 /// forces go through memory), then its touching candidates in slot order. The same bits as
-/// computeBondForces followed by computeContactForces: the same sums in the same order.
+/// computeBondForces followed by computeContactForces: the same sums in the same order. With
+/// `walls` (the closing form ClosingItems::WallList), `walls.list.count` more items evaluate the
+/// wall list's entries, beside the particles and independent of them (they read positions,
+/// velocities and wall histories, which the bond and contact items do not write).
 template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
-                                 const BondLaw &bondLaw, const ContactLaw &law, double dt) {
-  Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned),
-                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt});
+                                 const BondLaw &bondLaw, const ContactLaw &law, double dt,
+                                 const ListedWallForces<Law> &walls = {}) {
+  const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
+  Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned + entries),
+                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls});
 }
 
 } // namespace icedem

@@ -232,9 +232,12 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=wall_list", out / "wall_list"));
+  // The wall list's entries as extra items of the fused bond and contact kernel.
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=wall_list --set run.kernel_items=fused",
+                             out / "wall_list_fused"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_teams", "wall_list"}) {
+  for (const char *form : {"split", "reduce_teams", "wall_list", "wall_list_fused"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name :
          {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
@@ -269,11 +272,13 @@ TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
                                    "run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
-  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=wall_list", out / "wall_list"));
+  ASSERT_TRUE(
+      test::runQuiet(args + " --set run.closing_kernel=wall_list --set run.kernel_items=fused", out / "wall_list"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   for (const char *form : {"reduce_teams", "wall_list"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
-    for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
+    for (const char *name :
+         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
       EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
   }
   EXPECT_EQ(a.d("engine/wall_force").size(), 12u) << "four walls";
@@ -302,10 +307,15 @@ TEST(Determinism, WallListFollowsMovingWalls) {
                                                "run.snapshot_interval=0";
   ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=wall_list", out / "wall_list"));
+  ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=wall_list --set run.kernel_items=fused",
+                             out / "wall_list_fused"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  const auto b = readCheckpoint((out / "wall_list" / "checkpoint.h5").string());
-  for (const char *name : {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
-    EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << name;
-  EXPECT_EQ(test::readFile(out / "reduce" / "loads.csv"), test::readFile(out / "wall_list" / "loads.csv"));
+  for (const char *form : {"wall_list", "wall_list_fused"}) {
+    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
+    for (const char *name :
+         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
+      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
+    EXPECT_EQ(test::readFile(out / "reduce" / "loads.csv"), test::readFile(out / form / "loads.csv")) << form;
+  }
   fs::remove_all(out);
 }

@@ -60,12 +60,12 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                                         + 2 * 48);      // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
-  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R               // count; partner; history r+w
-                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48)    // the rows' force and torque
-                          + 2 * 24;                                               // f t
+  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R            // count; partner; history r+w
+                          + (fused ? 0.0 : rows + intactBondsPerParticle * 48) // the rows' force and torque
+                          + 2 * 24;                                            // f t
   const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState           // state, xRef; f t v w; walls
-                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0);        // the split pass's rows w+r
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState    // state, xRef; f t v w; walls
+                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0); // the split pass's rows w+r
   return drift + bonds + contacts + closing;
 }
 
@@ -211,10 +211,10 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
-                                                     o.batch, sim.kernelItems() == KernelItems::Fused,
-                                                     resolveClosingItems(sim.closingItems(), int(n), o.batch),
-                                                     params.fusedDrift);
+      const double traffic =
+          trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch,
+                                  sim.kernelItems() == KernelItems::Fused,
+                                  resolveClosingItems(sim.closingItems(), int(n), o.batch), params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

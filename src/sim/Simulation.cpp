@@ -239,20 +239,6 @@ void Simulation::rebuildContacts(bool sort) {
 void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   const double dt = params_.dt;
   const KernelItems items = kernelItems();
-  if (items == KernelItems::Fused) {
-    timers_.time("icedem::bonds_contacts", [&] {
-      withContactLaw(params_.contactModel, [&](auto law) {
-        computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt);
-      });
-    });
-  } else {
-    timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
-    timers_.time("icedem::contacts", [&] {
-      withContactLaw(params_.contactModel, [&](auto law) {
-        computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt);
-      });
-    });
-  }
   for (int k = 0; k < nWalls_; ++k)
     if (!externalMotion_[k]) {
       motion_.offset[k] = atTime * wallVelocity_[k];
@@ -269,6 +255,43 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   s.nWalls = nWalls_;
   s.kick = kick;
   s.drift = kick && driftAhead;
+  const ClosingItems form = resolveClosingItems(closing_, particles_.nOwned, nWalls_);
+  const bool listed = form == ClosingItems::WallList && nWalls_ > 0;
+  if (listed) {
+    // The list is built again after a reordering and when a wall has moved by half a skin since.
+    const double half2 = 0.25 * params_.skin * params_.skin;
+    bool moved = false;
+    for (int k = 0; k < nWalls_; ++k) {
+      const Vec3 d = motion_.offset[k] - wallListOffset_[k];
+      moved = moved || dot(d, d) > half2;
+    }
+    if (wallListStale_ || moved)
+      timers_.time("icedem::wall_list", [&] {
+        buildWallList(particles_, contacts_, walls_, motion_, nWalls_, 1.5 * params_.skin, wallList_);
+        for (int k = 0; k < nWalls_; ++k)
+          wallListOffset_[k] = motion_.offset[k];
+        wallListStale_ = false;
+      });
+  }
+  withContactLaw(params_.contactModel, [&](auto law) {
+    using Law = decltype(law);
+    const ListedWallForces<Law> wallItems =
+        listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
+    if (items == KernelItems::Fused) {
+      // The wall list's entries ride along as extra items of the fused kernel.
+      timers_.time("icedem::bonds_contacts", [&] {
+        computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
+                                    wallItems);
+      });
+    } else {
+      timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
+      timers_.time("icedem::contacts",
+                   [&] { computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt); });
+      if (listed)
+        timers_.time("icedem::walls",
+                     [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
+    }
+  });
   long long packed[3 * kMaxWalls + 1];
   if (closing_ == ClosingItems::Split) {
     const int columns = 3 * nWalls_ + 1, owned = particles_.nOwned;
@@ -282,33 +305,17 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
       closingPartialsHost_ = Kokkos::create_mirror_view(closingPartials_);
     }
   }
-  const ClosingItems form = resolveClosingItems(closing_, particles_.nOwned, nWalls_);
-  if (form == ClosingItems::WallList) {
-    // The list is built again after a reordering and when a wall has moved by half a skin since.
-    const double half2 = 0.25 * params_.skin * params_.skin;
-    bool moved = false;
-    for (int k = 0; k < nWalls_; ++k) {
-      const Vec3 d = motion_.offset[k] - wallListOffset_[k];
-      moved = moved || dot(d, d) > half2;
-    }
-    if (nWalls_ > 0 && (wallListStale_ || moved))
-      timers_.time("icedem::wall_list", [&] {
-        buildWallList(particles_, contacts_, walls_, motion_, nWalls_, 1.5 * params_.skin, wallList_);
-        for (int k = 0; k < nWalls_; ++k)
-          wallListOffset_[k] = motion_.offset[k];
-        wallListStale_ = false;
-      });
-  }
   timers_.time("icedem::walls_water_kick", [&] {
+    if (form == ClosingItems::WallList) {
+      closeStepListed(particles_, s, wallList_, packed);
+      return;
+    }
     withContactLaw(params_.contactModel, [&](auto law) {
-      if (form == ClosingItems::WallList)
-        closeStepListed(law, particles_, contacts_, walls_, s, wallList_, packed);
-      else if (closing_ == ClosingItems::Split)
+      if (form == ClosingItems::Split)
         closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
                        packed);
       else
-        closeStep(law, particles_, contacts_, walls_, s, resolveClosingItems(closing_, particles_.nOwned, nWalls_),
-                  packed);
+        closeStep(law, particles_, contacts_, walls_, s, form, packed);
     });
   });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).

@@ -225,9 +225,9 @@ private:
   ClosingRows closingRows_;         ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
   ClosingPartials closingPartials_; ///< its column sums' partials, and their host copy
   ClosingPartialsHost closingPartialsHost_;
-  WallList wallList_;                          ///< ClosingItems::WallList: the particles within reach of a wall
-  bool wallListStale_ = true;                  ///< built before the next wall forces (the particles were reordered)
-  Vec3 wallListOffset_[kMaxWalls];             ///< the walls' offsets when the list was built
+  WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
+  bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
+  Vec3 wallListOffset_[kMaxWalls]; ///< the walls' offsets when the list was built
   ParticleState particles_;
   BondState bonds_;
   ContactState contacts_;
