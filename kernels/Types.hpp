@@ -87,18 +87,13 @@ enum class ClosingItems {
   WallList,
 };
 
-/// \brief Below this many owned particles a GPU's closing kernel with one wall is the team reduction.
-constexpr int kTeamClosingBelow = 300000;
-
-/// \brief The closing kernel's passes under ClosingItems::Auto for `owned` particles and `walls`
-/// walls on this backend. A GPU with one wall (a single structure) and fewer than
-/// kTeamClosingBelow particles takes the team reduction: on an H200 (FP64) its closing kernel took
-/// 12.8 against 19.2 us at 1e4 particles, and the step 1.09x and 1.04x less time at 1e4 and 1e5;
-/// at 1e6 and 4e6 it ran at 0.96-0.97x, and with four walls (a four-leg jacket) at 0.85x. Other
-/// cases and every CPU (the same speed there) take the one reduction.
-inline ClosingItems closingItemsFor(int owned, int walls) {
-  return kDeviceMemory && walls == 1 && owned < kTeamClosingBelow ? ClosingItems::ReduceTeams : ClosingItems::Reduce;
-}
+/// \brief The closing kernel's passes under ClosingItems::Auto: the wall list on every backend,
+/// size and wall count. Against the engine's earlier choice (on a GPU the team reduction for one
+/// wall below 3e5 particles, the one reduction otherwise): on an H100 (FP64) 1.02x the step at 1e4
+/// particles, 1.01-1.02x at 1e5, 1.05x at 1e6 and 4e6, 1.10x on a four-leg jacket (69 647
+/// particles) and 1.04x over the HSVA 0.38 m/s case's 7 s; on 2 CPU threads 1.02-1.04x on the HSVA
+/// sheet from 1e4 to 3e5 particles and 1.16-1.19x on the jacket.
+inline ClosingItems closingItemsFor(int, int) { return ClosingItems::WallList; }
 
 inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls) {
   return items == ClosingItems::Auto ? closingItemsFor(owned, walls) : items;

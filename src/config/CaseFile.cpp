@@ -107,8 +107,8 @@ void describeRun(RunConfig &r, Table &t) {
         "CPU), one per particle, one per bond slot, or one fused kernel of bonds and contacts (every choice gives "
         "the same result bit for bit)");
   t.str("closing_kernel", r.closingKernel, {"auto", "reduce", "split", "reduce_teams", "wall_list"},
-        "passes of the closing kernel (walls, water, second half kick): the engine's choice by backend, size "
-        "and walls, one reduction, a per-particle pass then a reduction of its rows, the one reduction over "
+        "passes of the closing kernel (walls, water, second half kick): the engine's choice (the wall list), one "
+        "reduction, a per-particle pass then a reduction of its rows, the one reduction over "
         "teams with its sums a value of fixed size for 1 or 4 walls, or the wall forces on the particles within "
         "reach of a wall alone, then water and kick (every choice gives the same result bit for bit)");
   t.str("drift_kernel", r.driftKernel, {"fused", "separate"},
