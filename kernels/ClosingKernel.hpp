@@ -1,5 +1,6 @@
 #pragma once
-/// \brief The last kernel of a step ("icedem::walls_water_kick"): per particle, the water force,
+/// \brief The last kernel of a step ("icedem::water_kick" or "icedem::walls_water_kick"): per
+/// particle, the water force,
 /// the wall and structure contacts, the second half kick, and the displacement that the next drift
 /// will give (or, with ClosingSettings::drift, that half kick and drift), all in one pass. It
 /// reduces the reaction force on every wall (3 sums per wall) and the largest squared displacement
@@ -15,13 +16,17 @@
 /// Each thread reads and writes only its own particle (walls and water are one-body forces), so
 /// the kick may update the velocity in the same pass without a race.
 ///
-/// Three forms (ClosingItems): one parallel_reduce over the particles (closeStep; its sums a
-/// runtime-sized array), the same over teams of particles (its sums a value of fixed size), or a parallel_for
-/// that writes each particle's shares of the sums into its own row of a scratch array, then a team
-/// per chunk of each column that sums it (closeStepSplit). Kokkos gives a reduction over a
-/// runtime-sized array at most as many blocks as a block has threads on a GPU, and its shared
-/// memory grows with the array (3 integers a wall); the split form leaves the heavy per-particle
-/// pass free of both, and its column sums are plain integer team reductions whatever the walls.
+/// Four forms (ClosingItems). The default, the wall list (closeStepListed, "icedem::water_kick"),
+/// has no wall code: the wall contacts of the particles within reach of a wall were evaluated
+/// before it (WallForces.hpp), and it adds each listed particle's force, torque and reactions.
+/// The other three test every particle against every wall here: one parallel_reduce over the
+/// particles (closeStep; its sums a runtime-sized array), the same over teams of particles (its
+/// sums a value of fixed size), or a parallel_for that writes each particle's shares of the sums
+/// into its own row of a scratch array, then a team per chunk of each column that sums it
+/// (closeStepSplit). Kokkos gives a reduction over a runtime-sized array at most as many blocks as
+/// a block has threads on a GPU, and its shared memory grows with the array (3 integers a wall);
+/// the split form leaves the heavy per-particle pass free of both, and its column sums are plain
+/// integer team reductions whatever the walls.
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "WallForces.hpp"

@@ -50,7 +50,7 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
 
 // run.kernel_timers: off, a run's summary times no kernel (not even the engine's set-up, its first
 // sort, list build and force evaluation); on, every labelled kernel of the steps, the drift too
-// (which only a step runs).
+// (which only a step runs) and the closing kernel (under the default wall list "icedem::water_kick").
 TEST(KernelTimers, ASummaryTimesKernelsOnlyWhenAsked) {
   const fs::path out = fs::temp_directory_path() / ("icedem_timers_" + std::to_string(getpid()));
   fs::remove_all(out);
@@ -60,7 +60,7 @@ TEST(KernelTimers, ASummaryTimesKernelsOnlyWhenAsked) {
   ASSERT_TRUE(runQuiet(base + "true", out / "on"));
   const std::string off = readFile(out / "off" / "summary.json"), on = readFile(out / "on" / "summary.json");
   EXPECT_TRUE(std::regex_search(off, std::regex("\"kernel_seconds\": \\{\\s*\\}"))) << off;
-  for (const char *label : {"icedem::integrate_drift", "icedem::walls_water_kick"})
+  for (const char *label : {"icedem::integrate_drift", "icedem::water_kick"})
     EXPECT_GT(jsonNumber(on, label), 0.0) << label;
   fs::remove_all(out);
 }

@@ -305,19 +305,18 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
       closingPartialsHost_ = Kokkos::create_mirror_view(closingPartials_);
     }
   }
-  timers_.time("icedem::walls_water_kick", [&] {
-    if (form == ClosingItems::WallList) {
-      closeStepListed(particles_, s, wallList_, packed);
-      return;
-    }
-    withContactLaw(params_.contactModel, [&](auto law) {
-      if (form == ClosingItems::Split)
-        closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
-                       packed);
-      else
-        closeStep(law, particles_, contacts_, walls_, s, form, packed);
+  if (form == ClosingItems::WallList)
+    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, packed); });
+  else
+    timers_.time("icedem::walls_water_kick", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) {
+        if (form == ClosingItems::Split)
+          closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
+                         packed);
+        else
+          closeStep(law, particles_, contacts_, walls_, s, form, packed);
+      });
     });
-  });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
   for (int c = 0; c < 3 * nWalls_; ++c)
