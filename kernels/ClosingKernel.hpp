@@ -16,17 +16,12 @@
 /// Each thread reads and writes only its own particle (walls and water are one-body forces), so
 /// the kick may update the velocity in the same pass without a race.
 ///
-/// Four forms (ClosingItems). The default, the wall list (closeStepListed, "icedem::water_kick"),
+/// Three forms (ClosingItems). The default, the wall list (closeStepListed, "icedem::water_kick"),
 /// has no wall code: the wall contacts of the particles within reach of a wall were evaluated
 /// before it (WallForces.hpp), and it adds each listed particle's force, torque and reactions.
-/// The other three test every particle against every wall here: one parallel_reduce over the
-/// particles (closeStep; its sums a runtime-sized array), the same over teams of particles (its
-/// sums a value of fixed size), or a parallel_for that writes each particle's shares of the sums
-/// into its own row of a scratch array, then a team per chunk of each column that sums it
-/// (closeStepSplit). Kokkos gives a reduction over a runtime-sized array at most as many blocks as
-/// a block has threads on a GPU, and its shared memory grows with the array (3 integers a wall);
-/// the split form leaves the heavy per-particle pass free of both, and its column sums are plain
-/// integer team reductions whatever the walls.
+/// The other two test every particle against every wall here: one parallel_reduce over the
+/// particles (closeStep; its sums a runtime-sized array), or the same over teams of particles (its
+/// sums a value of fixed size).
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "WallForces.hpp"
@@ -35,7 +30,6 @@
 #include <algorithm>
 #include <cstring>
 #include <type_traits>
-#include <utility>
 
 namespace icedem {
 
@@ -67,8 +61,7 @@ KOKKOS_INLINE_FUNCTION void closingSumsJoin(ICEDEM_JOIN_QUALIFIER long long *dst
 }
 
 /// \brief Where a particle's share of the closing kernel's sums goes: into the reduction's
-/// running value (Reduce) or into the particle's own row of a scratch array that a second pass
-/// sums (Rows). Each wall's entry is set once per particle, or left empty; the displacement once.
+/// running value. Each wall's entry is set once per particle, or left empty; the displacement once.
 struct ReduceSink {
   long long *out;
   unsigned last;
@@ -83,33 +76,6 @@ struct ReduceSink {
       out[last] = d2;
   }
   KOKKOS_INLINE_FUNCTION void nothing(int) const {}
-};
-
-/// \brief The scratch rows of the split closing pass: a particle's fixed-point force on each wall
-/// (3 per wall), then the bits of its squared displacement; written by the particle only. Column
-/// by column in memory on every backend, so that the sums read each column in one sweep.
-using ClosingRows = Kokkos::View<long long **, Kokkos::LayoutLeft, MemSpace>;
-/// \brief The split pass's partial sums: column c's chunk j at c * chunks + j; and their host copy.
-using ClosingPartials = Kokkos::View<long long *, MemSpace>;
-using ClosingPartialsHost = ClosingPartials::HostMirror;
-
-struct RowSink {
-  ClosingRows rows;
-  int i;
-  unsigned last;
-  KOKKOS_INLINE_FUNCTION void wall(int k, long long fx, long long fy, long long fz) const {
-    rows(i, 3 * k + 0) = fx;
-    rows(i, 3 * k + 1) = fy;
-    rows(i, 3 * k + 2) = fz;
-  }
-  KOKKOS_INLINE_FUNCTION void noWall(int k) const { wall(k, 0, 0, 0); }
-  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const { rows(i, last) = d2; }
-  /// A frozen particle: nothing on any wall, no displacement.
-  KOKKOS_INLINE_FUNCTION void nothing(int nWalls) const {
-    for (int k = 0; k < nWalls; ++k)
-      noWall(k);
-    rows(i, last) = 0;
-  }
 };
 
 /// \brief The closing kernel's work on particle i: its water force, the walls' force and torque
@@ -216,78 +182,6 @@ template <class Law> struct ClosingKernel {
     });
   }
 };
-
-/// \brief The first pass of the split closing kernel: the closing kernel's work per particle,
-/// its shares of the sums written to its own row.
-template <class Law> struct ClosingRowsKernel {
-  ClosingKernel<Law> k;
-  ClosingRows rows;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i) const { k.particle(i, RowSink{rows, i, k.value_count - 1}); }
-};
-
-/// \brief How the second pass cuts the rows: each column into `chunks` runs of `rows` rows, one
-/// team each, so that every column is read once and at least ~256 teams share the work (each of
-/// at least 2048 rows).
-struct ClosingChunks {
-  int chunks, rows;
-};
-inline ClosingChunks closingChunksFor(int n, int columns) {
-  constexpr int kTeams = 256, kMinRows = 2048;
-  const int byRows = (n + kMinRows - 1) / kMinRows;
-  const int chunks = std::max(1, std::min((kTeams + columns - 1) / columns, byRows));
-  return {chunks, std::max(1, (n + chunks - 1) / chunks)};
-}
-
-/// \brief The second pass: one team per chunk of one column sums its rows (the force columns)
-/// or takes their largest (the displacement column) into its partial. Integers: the order of
-/// the additions does not change the sum.
-struct ClosingColumnSums {
-  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
-  using Team = Policy::member_type;
-  ClosingRows rows;
-  ClosingPartials partials;
-  int n, last;
-  ClosingChunks cut;
-  KOKKOS_INLINE_FUNCTION void operator()(const Team &team) const {
-    const int c = team.league_rank() / cut.chunks, j = team.league_rank() % cut.chunks;
-    const int b = j * cut.rows, e = b + cut.rows < n ? b + cut.rows : n;
-    long long v = 0;
-    if (c == last)
-      Kokkos::parallel_reduce(
-          Kokkos::TeamThreadRange(team, b, e > b ? e : b),
-          [&](const int i, long long &m) {
-            if (rows(i, c) > m)
-              m = rows(i, c);
-          },
-          Kokkos::Max<long long>(v));
-    else
-      Kokkos::parallel_reduce(
-          Kokkos::TeamThreadRange(team, b, e > b ? e : b), [&](const int i, long long &sum) { sum += rows(i, c); }, v);
-    Kokkos::single(Kokkos::PerTeam(team), [&]() { partials(c * cut.chunks + j) = v; });
-  }
-};
-
-/// \brief The second pass alone: the first `count` columns of `rows`' first `n` rows into
-/// `packed` (the force columns summed, the last column's largest, 0 where n is 0), through
-/// `partials` and its host copy `host`.
-inline void sumClosingRows(const ClosingRows &rows, int n, int count, const ClosingPartials &partials,
-                           const ClosingPartialsHost &host, long long *packed) {
-  const int last = count - 1;
-  const ClosingChunks cut = closingChunksFor(n, count);
-  Kokkos::parallel_for("icedem::closing_sums", ClosingColumnSums::Policy(count * cut.chunks, Kokkos::AUTO),
-                       ClosingColumnSums{rows, partials, n, last, cut});
-  const auto used = std::make_pair(0, count * cut.chunks);
-  Kokkos::deep_copy(Kokkos::subview(host, used), Kokkos::subview(partials, used));
-  closingSumsInit(packed, unsigned(count));
-  for (int c = 0; c < count; ++c)
-    for (int j = 0; j < cut.chunks; ++j) {
-      const long long v = host(c * cut.chunks + j);
-      if (c < last)
-        packed[c] += v;
-      else if (v > packed[c])
-        packed[c] = v;
-    }
-}
 
 /// \brief The closing kernel without the wall contacts ("icedem::water_kick"), over all
 /// particles: water, the wall force, torque and reactions of the particle's list entry, the kick;
@@ -406,21 +300,6 @@ inline void closeStepListed(const ParticleState &ps, const ClosingSettings &sett
                             long long *packed) {
   const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list};
   reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, packed);
-}
-
-/// \brief The same in two passes (ClosingItems::Split): the per-particle work as a parallel_for
-/// that fills `rows` (at least nOwned x (3 nWalls + 1)), then one team per chunk of a column sums
-/// it into `partials` (at least closingChunksFor(nOwned, 3 nWalls + 1).chunks per column), whose
-/// host copy `host` the host adds up. The sums are integers and the maximum is exact, so `packed`
-/// receives the same values as closeStep gives.
-template <class Law>
-void closeStepSplit(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                    const ClosingSettings &settings, const ClosingRows &rows, const ClosingPartials &partials,
-                    const ClosingPartialsHost &host, long long *packed) {
-  const int count = 3 * settings.nWalls + 1, n = ps.nOwned;
-  ClosingRowsKernel<Law> k{ClosingKernel<Law>{unsigned(count), ps, cs, walls, settings}, rows};
-  Kokkos::parallel_for("icedem::walls_water_kick", RangePolicy(0, n), k);
-  sumClosingRows(rows, n, count, partials, host, packed);
 }
 
 } // namespace icedem

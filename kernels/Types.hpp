@@ -76,8 +76,6 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
 enum class ClosingItems {
   Auto,   ///< the engine's choice by backend, size and walls (closingItemsFor); never passed to a kernel
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
-  Split,  ///< two passes: a parallel_for that writes each particle's shares to its own row, then
-          ///< integer sums of the rows' columns (a team per chunk of a column)
   /// The one pass as a team reduction, its sums a value of fixed size where the walls are 1 or 4
   /// (3 sums a wall + 1; teams of 64 threads on a GPU, joined by warp shuffles, one particle a
   /// thread up to 1024 teams); other wall counts as Reduce
@@ -99,11 +97,10 @@ inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls
   return items == ClosingItems::Auto ? closingItemsFor(owned, walls) : items;
 }
 
-/// \brief The passes named "auto", "reduce", "split", "reduce_teams" or "wall_list" (as run.closing_kernel and
+/// \brief The passes named "auto", "reduce", "reduce_teams" or "wall_list" (as run.closing_kernel and
 /// `icedem bench --closing` spell them; the case file and the command line check the name).
 inline ClosingItems closingItemsNamed(const std::string &name) {
   return name == "reduce"         ? ClosingItems::Reduce
-         : name == "split"        ? ClosingItems::Split
          : name == "reduce_teams" ? ClosingItems::ReduceTeams
          : name == "wall_list"    ? ClosingItems::WallList
                                   : ClosingItems::Auto;

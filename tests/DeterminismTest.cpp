@@ -139,45 +139,6 @@ TEST(Determinism, ThreadCountChangesNothing) {
   fs::remove_all(out);
 }
 
-// The closing kernel as one reduction or as a per-particle pass and a reduction of its rows: the
-// wall forces are integer sums and the displacement test a maximum, so the HSVA cone breaking a
-// small sheet (bonds breaking, the cone's load at every step) ends the same bit for bit, its load
-// records and its state.
-// The split closing pass's column sums (sumClosingRows) against a serial sum of the same rows:
-// force columns of either sign summed exactly, the displacement column's largest, for row counts
-// that give one chunk, a partial last chunk and many chunks, with one wall and with 12 and 16.
-TEST(Determinism, ClosingColumnSumsAreExact) {
-  for (const int count : {4, 37, 49})
-    for (const int n : {0, 1, 2047, 4099, 100003}) {
-      const ClosingChunks cut = closingChunksFor(n, count);
-      ASSERT_GE(cut.chunks, 1);
-      ASSERT_LE(cut.chunks, (256 + count - 1) / count);
-      ASSERT_GE((long long)cut.chunks * cut.rows, n);
-      ClosingRows rows("rows", n + 3, count); // more rows than summed: the extra ones are left out
-      auto h = Kokkos::create_mirror_view(rows);
-      std::vector<long long> expected(count, 0);
-      unsigned long long state = 88172645463325252ull + unsigned(n) * 31u + unsigned(count);
-      for (int i = 0; i < n + 3; ++i)
-        for (int c = 0; c < count; ++c) {
-          state ^= state << 13, state ^= state >> 7, state ^= state << 17; // xorshift64
-          const long long v = c + 1 < count ? (long long)(state % (1ull << 41)) - (1ll << 40) : (long long)(state >> 2);
-          h(i, c) = v;
-          if (i >= n)
-            continue;
-          if (c + 1 < count)
-            expected[c] += v;
-          else
-            expected[c] = std::max(expected[c], v);
-        }
-      Kokkos::deep_copy(rows, h);
-      ClosingPartials partials("partials", count * ((256 + count - 1) / count));
-      auto host = Kokkos::create_mirror_view(partials);
-      std::vector<long long> packed(count, -1);
-      sumClosingRows(rows, n, count, partials, host, packed.data());
-      EXPECT_EQ(packed, expected) << count << " columns, " << n << " rows";
-    }
-}
-
 TEST(Determinism, FusedDriftChangesNothing) {
   // The drift done by the previous step's closing kernel against its own kernel every step: the
   // same state, records and loads bit for bit. Snapshots every 10 ms and records every 1 ms make
@@ -223,13 +184,15 @@ TEST(Determinism, DriftedStateIsNotRead) {
             b.diagnostics(0, b.particleCount()).kineticTranslation);
 }
 
+// The closing kernel's forms: the wall forces are integer sums and the displacement test a
+// maximum, so the HSVA cone breaking a small sheet (bonds breaking, the cone's load at every step)
+// ends the same bit for bit, its load records and its state.
 TEST(Determinism, ClosingPassesChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string hsva = shrunkHsva();
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce", out / "reduce"));
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=split", out / "split"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=wall_list", out / "wall_list"));
   // The wall list's entries as extra items of the fused bond and contact kernel.
@@ -237,7 +200,7 @@ TEST(Determinism, ClosingPassesChangeNothing) {
                              out / "wall_list_fused"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
   const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"split", "reduce_teams", "wall_list", "wall_list_fused"}) {
+  for (const char *form : {"reduce_teams", "wall_list", "wall_list_fused"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name :
          {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
@@ -246,9 +209,9 @@ TEST(Determinism, ClosingPassesChangeNothing) {
     EXPECT_EQ(loads, test::readFile(out / form / "loads.csv")) << form;
   }
   // The comparison covers the cone's contacts and broken bonds.
-  EXPECT_GT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "Fx_step_max_N"), 1.0);
-  EXPECT_LT(test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_intact"),
-            test::jsonNumber(test::readFile(out / "split" / "summary.json"), "bonds_initial"));
+  EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / "summary.json"), "Fx_step_max_N"), 1.0);
+  EXPECT_LT(test::jsonNumber(test::readFile(out / "reduce" / "summary.json"), "bonds_intact"),
+            test::jsonNumber(test::readFile(out / "reduce" / "summary.json"), "bonds_initial"));
   fs::remove_all(out);
 }
 

@@ -75,11 +75,10 @@ ncuParts=${ICEDEM_PERF_NCU:-all}
 if [ "$ncuParts" != 0 ] && command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
     [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
-    # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused, one
-    # more with the split closing pass; "auto" counted as one pass): then 12 steps of the warm-up's end.
+    # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused):
+    # then 12 steps of the warm-up's end.
     per=3
     [ "${drifts[0]}" = fused ] && per=2
-    [ "$c" = split ] && per=$((per + 1))
     timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
       --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
       ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" -o /tmp/device_perf_ncu \

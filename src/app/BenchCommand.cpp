@@ -45,7 +45,6 @@ std::string csvQuoted(const std::string &text) {
 /// its wall histories; the listed particles' wall work is left out (a small fraction of a sheet).
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
                                bool fused, ClosingItems closingForm, bool fusedDrift) {
-  const bool closingSplit = closingForm == ClosingItems::Split;
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R; // shear, bending, twist
   // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
@@ -64,8 +63,7 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                           + (fused ? 0.0 : rows + intactBondsPerParticle * 48) // the rows' force and torque
                           + 2 * 24;                                            // f t
   const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState    // state, xRef; f t v w; walls
-                         + (closingSplit ? 2.0 * (3 * walls + 1) * 8 : 0.0); // the split pass's rows w+r
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState; // state, xRef; f t v w; walls
   return drift + bonds + contacts + closing;
 }
 

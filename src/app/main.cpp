@@ -54,12 +54,12 @@ int main(int argc, char **argv) {
       ->check(CLI::IsMember({"auto", "particle", "slot", "fused"}));
   benchCmd
       ->add_option("--closing", bench.closing,
-                   "passes of the closing kernel: auto, reduce (one reduction), split (a pass, then a reduction of its "
-                   "rows), reduce_teams (the one reduction over teams, its sums a fixed-size value for 1 or 4 "
-                   "walls) or wall_list (the wall forces on the particles near a wall, then water and kick); "
+                   "passes of the closing kernel: auto, reduce (one reduction), reduce_teams (the one reduction over "
+                   "teams, its sums a fixed-size value for 1 or 4 walls) or wall_list (the wall forces on the "
+                   "particles near a wall, then water and kick); "
                    "results identical")
       ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "reduce", "split", "reduce_teams", "wall_list"}));
+      ->check(CLI::IsMember({"auto", "reduce", "reduce_teams", "wall_list"}));
   benchCmd
       ->add_option("--drift", bench.drift,
                    "the drift: fused into the previous step's closing kernel, or separate (its own kernel; results "

@@ -106,10 +106,10 @@ void describeRun(RunConfig &r, Table &t) {
         "work items of the bond and contact kernels: the engine's choice by backend (fused on a GPU, particle on a "
         "CPU), one per particle, one per bond slot, or one fused kernel of bonds and contacts (every choice gives "
         "the same result bit for bit)");
-  t.str("closing_kernel", r.closingKernel, {"auto", "reduce", "split", "reduce_teams", "wall_list"},
+  t.str("closing_kernel", r.closingKernel, {"auto", "reduce", "reduce_teams", "wall_list"},
         "passes of the closing kernel (walls, water, second half kick): the engine's choice (the wall list), one "
-        "reduction, a per-particle pass then a reduction of its rows, the one reduction over "
-        "teams with its sums a value of fixed size for 1 or 4 walls, or the wall forces on the particles within "
+        "reduction, the one reduction over teams with its sums a value of fixed size for 1 or 4 walls, or the wall "
+        "forces on the particles within "
         "reach of a wall alone, then water and kick (every choice gives the same result bit for bit)");
   t.str("drift_kernel", r.driftKernel, {"fused", "separate"},
         "where the first half kick and the drift of a step are done: in the previous step's closing kernel, "

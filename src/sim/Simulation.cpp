@@ -293,29 +293,12 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
     }
   });
   long long packed[3 * kMaxWalls + 1];
-  if (closing_ == ClosingItems::Split) {
-    const int columns = 3 * nWalls_ + 1, owned = particles_.nOwned;
-    if (int(closingRows_.extent(0)) < owned || int(closingRows_.extent(1)) != columns)
-      closingRows_ = ClosingRows(Kokkos::view_alloc("closing_rows", Kokkos::WithoutInitializing), owned + owned / 8 + 1,
-                                 columns); // room for migrations between ranks
-    // At most ceil(256 / columns) chunks a column (closingChunksFor), whatever the rows.
-    const int partials = columns * ((256 + columns - 1) / columns);
-    if (int(closingPartials_.extent(0)) != partials) {
-      closingPartials_ = ClosingPartials("closing_partials", partials);
-      closingPartialsHost_ = Kokkos::create_mirror_view(closingPartials_);
-    }
-  }
   if (form == ClosingItems::WallList)
     timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, packed); });
   else
     timers_.time("icedem::walls_water_kick", [&] {
-      withContactLaw(params_.contactModel, [&](auto law) {
-        if (form == ClosingItems::Split)
-          closeStepSplit(law, particles_, contacts_, walls_, s, closingRows_, closingPartials_, closingPartialsHost_,
-                         packed);
-        else
-          closeStep(law, particles_, contacts_, walls_, s, form, packed);
-      });
+      withContactLaw(params_.contactModel,
+                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, packed); });
     });
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
@@ -488,8 +471,6 @@ long long Simulation::stateBytes() const {
   add(cells_.keys);
   for (const auto *v : {&cells_.cell, &cells_.order, &cells_.cellStart, &cells_.cellEnd})
     add(*v);
-  add(closingRows_);
-  add(closingPartials_);
   for (const auto *v : {&wallList_.slot, &wallList_.index})
     add(*v);
   add(wallList_.mask);

@@ -221,10 +221,7 @@ private:
   SimParams params_;
   KernelItems items_ = KernelItems::Particle;
   ClosingItems closing_ = ClosingItems::Reduce;
-  bool drifted_ = false;            ///< the closing kernel of the last step has done this step's drift
-  ClosingRows closingRows_;         ///< the split closing pass's rows (ClosingItems::Split; grown with nOwned)
-  ClosingPartials closingPartials_; ///< its column sums' partials, and their host copy
-  ClosingPartialsHost closingPartialsHost_;
+  bool drifted_ = false;           ///< the closing kernel of the last step has done this step's drift
   WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
   bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
   Vec3 wallListOffset_[kMaxWalls]; ///< the walls' offsets when the list was built
