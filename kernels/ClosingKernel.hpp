@@ -1,12 +1,10 @@
 #pragma once
 /// \brief The last kernel of a step ("icedem::water_kick" or "icedem::walls_water_kick"): per
-/// particle, the water force,
-/// the wall and structure contacts, the second half kick, and the displacement that the next drift
-/// will give (or, with ClosingSettings::drift, that half kick and drift), all in one pass. It
-/// reduces the reaction force on every wall (3 sums per wall) and the largest squared displacement
-/// since the last contact-list build that the particles will have after the next drift (a maximum).
-/// The host reads this one array per step: the structure's load and the rebuild decision of the
-/// next step cost one round trip.
+/// particle, the water force, the wall and structure contacts, the second half kick, and the displacement that the next
+/// drift will give (or, with ClosingSettings::drift, that half kick and drift), all in one pass. It reduces the
+/// reaction force on every wall (3 sums per wall) and the largest squared displacement since the last contact-list
+/// build that the particles will have after the next drift (a maximum). The host reads this one array per step: the
+/// structure's load and the rebuild decision of the next step cost one round trip.
 ///
 /// The wall forces are summed in fixed point (integers of kForceQuantum = 2^-24 N): an integer
 /// sum does not depend on its order, so the load on the structure, and with it the whole
@@ -61,7 +59,7 @@ KOKKOS_INLINE_FUNCTION void closingSumsJoin(ICEDEM_JOIN_QUALIFIER long long *dst
 }
 
 /// \brief Where a particle's share of the closing kernel's sums goes: into the reduction's
-/// running value. Each wall's entry is set once per particle, or left empty; the displacement once.
+/// running value. Each wall it touches adds its reaction once; the displacement is a maximum.
 struct ReduceSink {
   long long *out;
   unsigned last;
@@ -70,24 +68,21 @@ struct ReduceSink {
     out[3 * k + 1] += fy;
     out[3 * k + 2] += fz;
   }
-  KOKKOS_INLINE_FUNCTION void noWall(int) const {}
   KOKKOS_INLINE_FUNCTION void displacement(long long d2) const {
     if (d2 > out[last])
       out[last] = d2;
   }
-  KOKKOS_INLINE_FUNCTION void nothing(int) const {}
 };
 
 /// \brief The closing kernel's work on particle i: its water force, the walls' force and torque
 /// that `walls(x, v, w, fw, tw)` adds to fw and tw (called where there are walls), the second
 /// half kick, and the next drift's displacement into `sink`.
-template <class Sink, class Walls>
+template <class Walls>
 KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const ClosingSettings &s, const int i,
-                                               const Sink &sink, const Walls &walls) {
+                                               const ReduceSink &sink, const Walls &walls) {
   const int flag = ps.flags(i);
   if (flag == kFrozen) {
-    sink.nothing(s.nWalls); // no forces, no motion: nothing on a wall, no displacement
-    return;
+    return; // no forces, no motion: nothing on a wall, no displacement
   }
   const Vec3 x = load3(ps.x, i);
   Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
@@ -158,20 +153,17 @@ template <class Law> struct ClosingKernel {
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
   }
-  template <class Sink> KOKKOS_INLINE_FUNCTION void particle(const int i, const Sink &sink) const {
+  KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
     closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
       const double r = ps.radius(i);
       const int id = ps.id(i);
       for (int k = 0; k < s.nWalls; ++k) {
         const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
-        if (id < wall.idBegin || id >= wall.idEnd) {
-          sink.noWall(k);
+        if (id < wall.idBegin || id >= wall.idEnd)
           continue;
-        }
         const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
         if (c.overlap <= 0.0) {
           store3(cs.wallHistory, i, k, Vec3{});
-          sink.noWall(k);
           continue;
         }
         const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
@@ -200,7 +192,7 @@ struct ListedClosingKernel {
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
   }
-  template <class Sink> KOKKOS_INLINE_FUNCTION void particle(const int i, const Sink &sink) const {
+  KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
     closeParticle(ps, s, i, sink, [&](const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw) {
       const int e = list.slot(i);
       if (e < 0)

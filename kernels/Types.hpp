@@ -74,7 +74,7 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
 /// forces in fixed point and the largest displacement. Every form gives the same integers, so the
 /// same result bit for bit; only the speed differs.
 enum class ClosingItems {
-  Auto,   ///< the engine's choice by backend, size and walls (closingItemsFor); never passed to a kernel
+  Auto,   ///< the engine's choice (closingItemsFor); never passed to a kernel
   Reduce, ///< one pass: the per-particle work inside a parallel_reduce
   /// The one pass as a team reduction, its sums a value of fixed size where the walls are 1 or 4
   /// (3 sums a wall + 1; teams of 64 threads on a GPU, joined by warp shuffles, one particle a
@@ -91,10 +91,10 @@ enum class ClosingItems {
 /// particles, 1.01-1.02x at 1e5, 1.05x at 1e6 and 4e6, 1.10x on a four-leg jacket (69 647
 /// particles) and 1.04x over the HSVA 0.38 m/s case's 7 s; on 2 CPU threads 1.02-1.04x on the HSVA
 /// sheet from 1e4 to 3e5 particles and 1.16-1.19x on the jacket.
-inline ClosingItems closingItemsFor(int, int) { return ClosingItems::WallList; }
+inline ClosingItems closingItemsFor() { return ClosingItems::WallList; }
 
-inline ClosingItems resolveClosingItems(ClosingItems items, int owned, int walls) {
-  return items == ClosingItems::Auto ? closingItemsFor(owned, walls) : items;
+inline ClosingItems resolveClosingItems(ClosingItems items) {
+  return items == ClosingItems::Auto ? closingItemsFor() : items;
 }
 
 /// \brief The passes named "auto", "reduce", "reduce_teams" or "wall_list" (as run.closing_kernel and

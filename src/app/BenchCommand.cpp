@@ -209,10 +209,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic =
-          trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), o.batch,
-                                  sim.kernelItems() == KernelItems::Fused,
-                                  resolveClosingItems(sim.closingItems(), int(n), o.batch), params.fusedDrift);
+      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
+                                                     o.batch, sim.kernelItems() == KernelItems::Fused,
+                                                     resolveClosingItems(sim.closingItems()), params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -109,8 +109,8 @@ void describeRun(RunConfig &r, Table &t) {
   t.str("closing_kernel", r.closingKernel, {"auto", "reduce", "reduce_teams", "wall_list"},
         "passes of the closing kernel (walls, water, second half kick): the engine's choice (the wall list), one "
         "reduction, the one reduction over teams with its sums a value of fixed size for 1 or 4 walls, or the wall "
-        "forces on the particles within "
-        "reach of a wall alone, then water and kick (every choice gives the same result bit for bit)");
+        "forces on the particles within reach of a wall alone, then water and kick (every choice gives the same "
+        "result bit for bit)");
   t.str("drift_kernel", r.driftKernel, {"fused", "separate"},
         "where the first half kick and the drift of a step are done: in the previous step's closing kernel, "
         "whenever nothing reads the state between the two steps, or in a kernel of their own every step (either "

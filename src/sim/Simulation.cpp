@@ -255,7 +255,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
   s.nWalls = nWalls_;
   s.kick = kick;
   s.drift = kick && driftAhead;
-  const ClosingItems form = resolveClosingItems(closing_, particles_.nOwned, nWalls_);
+  const ClosingItems form = resolveClosingItems(closing_);
   const bool listed = form == ClosingItems::WallList && nWalls_ > 0;
   if (listed) {
     // The list is built again after a reordering and when a wall has moved by half a skin since.
