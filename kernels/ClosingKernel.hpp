@@ -31,18 +31,6 @@
 
 namespace icedem {
 
-/// \brief The bits of a non-negative double as an integer, whose order is the double's order.
-KOKKOS_INLINE_FUNCTION long long doubleBits(double v) {
-  long long b;
-  memcpy(&b, &v, sizeof b);
-  return b;
-}
-KOKKOS_INLINE_FUNCTION double bitsDouble(long long b) {
-  double v;
-  memcpy(&v, &b, sizeof v);
-  return v;
-}
-
 /// \brief The closing kernel's sums (3 fixed-point force sums a wall, then the largest squared
 /// displacement as the bits of a non-negative double): empty, and two of them joined.
 KOKKOS_INLINE_FUNCTION void closingSumsInit(long long *v, unsigned count) {

@@ -5,6 +5,7 @@
 #include <type_traits>
 #include <math.h>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace icedem {
@@ -137,6 +138,22 @@ KOKKOS_INLINE_FUNCTION double dot(const Vec3 &a, const Vec3 &b) { return a.x * b
 KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3 &a, const Vec3 &b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+/// \brief The bits of a double as an integer (for a non-negative double their order is the double's).
+KOKKOS_INLINE_FUNCTION long long doubleBits(double v) {
+  long long b;
+  memcpy(&b, &v, sizeof b);
+  return b;
+}
+KOKKOS_INLINE_FUNCTION double bitsDouble(long long b) {
+  double v;
+  memcpy(&v, &b, sizeof v);
+  return v;
+}
+/// \brief Whether every component of a is +0.0 (the bits of Vec3{}).
+KOKKOS_INLINE_FUNCTION bool positiveZero(const Vec3 &a) {
+  return (doubleBits(a.x) | doubleBits(a.y) | doubleBits(a.z)) == 0;
+}
+
 /// \brief Math wrappers that compile on host and device with any Kokkos version.
 KOKKOS_INLINE_FUNCTION double sqrtd(double x) { return ::sqrt(x); }
 KOKKOS_INLINE_FUNCTION double fabsd(double x) { return ::fabs(x); }

@@ -1,8 +1,11 @@
 // Contact physics against analytic answers: restitution of a normal impact and Coulomb sliding.
 #include "TestScenes.hpp"
+#include "src/io/Checkpoint.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace icedem;
@@ -142,12 +145,48 @@ std::pair<double, double> hertzImpact(double e, bool wall) {
 
 } // namespace
 
+// A glancing impact builds a tangential history in both spheres' candidate slots; once the pair
+// has parted, every slot holds exactly +0.0 (the kernel leaves out the store where the slot holds
+// those bits already, and must still write the zero when the pair parts).
+TEST(ContactHistory, APartedPairHoldsPositiveZero) {
+  const double r = 0.01, rho = 1000.0, kn = 1e5, v0 = 0.5;
+  SimParams p = basicParams(kn, 0.5, 0.3);
+  const double meff = 0.5 * sphereMass(r, rho);
+  const double tc = M_PI * std::sqrt(meff / kn);
+  p.dt = tc / 200.0;
+  p.skin = 0.2 * r;
+  Scene s;
+  // Centres 0.5 r apart across the approach: they meet once their gap along x is sqrt(3.75) r.
+  s.particles.push_back(sphere({-r - 1e-4, 0.25 * r, 0}, {v0, 0, 0}, r, rho));
+  s.particles.push_back(sphere({r + 1e-4, -0.25 * r, 0}, {-v0, 0, 0}, r, rho));
+  const double meet = (2 * r + 2e-4 - std::sqrt(3.75) * r) / (2 * v0);
+  Simulation sim(p, s);
+  auto history = [&] {
+    CheckpointData cp;
+    sim.saveState(cp, "engine");
+    return cp.d("engine/contact_history");
+  };
+  // Into the contact: the spheres overlap and the tangential spring is loaded.
+  sim.advance((long long)((meet + 0.4 * tc) / p.dt));
+  const HostParticles mid = sim.hostParticles();
+  ASSERT_LT(norm(mid.x[1] - mid.x[0]), 2 * r);
+  double loaded = 0.0;
+  for (double h : history())
+    loaded = std::max(loaded, std::abs(h));
+  EXPECT_GT(loaded, 1e-7);
+  // Apart again, then on for as long: the slots were zeroed when the pair parted.
+  sim.advance((long long)(3.0 * tc / p.dt) + 400);
+  const HostParticles end = sim.hostParticles();
+  ASSERT_GT(norm(end.x[1] - end.x[0]), 2 * r);
+  for (double h : history())
+    EXPECT_EQ(doubleBits(h), 0);
+}
+
 TEST(Restitution, HertzMindlinThroughTheKernels) {
   // Elastic: the overlap lasts Hertz's t_c (within 2 steps of 400) and no energy is lost.
   for (bool wall : {false, true}) {
     auto [rest, tRatio] = hertzImpact(1.0, wall);
-    std::printf("hertz %s: e = 1, measured %.5f, contact time / t_c %.4f\n", wall ? "on wall" : "pair", rest,
-                tRatio);
+    std::printf("hertz %s: e = 1, measured %.5f, contact time / t_c %.4f\n", wall ? "on wall" : "pair", rest, tRatio);
     EXPECT_NEAR(rest, 1.0, 1e-3);
     EXPECT_NEAR(tRatio, 1.0, 5e-3);
     for (double e : {0.3, 0.9}) {

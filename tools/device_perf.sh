@@ -20,6 +20,9 @@
 # "fused separate"); the other measurements take the first. ICEDEM_PERF_NCU=durations measures only
 # the kernel durations with Nsight Compute (not its sections), ICEDEM_PERF_NCU=0 neither.
 # ICEDEM_PERF_ENGINES names the engines to time (default: every one in the bundle).
+# ICEDEM_PERF_ITEMS lists the fused kernel's forms (default "fused"; for example "fused slot"):
+# the bench, the jacket, ncu and the HSVA runs take each in turn (files of a form other than fused
+# end in _FORM).
 set -uo pipefail
 if [ $# -lt 2 ]; then
   sed -n '2,23p' "$0" >&2
@@ -40,16 +43,20 @@ day=$(date -u +%F)
 left() { echo $((deadline - SECONDS)); }
 closings=(${ICEDEM_PERF_CLOSING:-auto})
 drifts=(${ICEDEM_PERF_DRIFT:-fused})
+items=(${ICEDEM_PERF_ITEMS:-fused})
+sfx() { [ "$1" = fused ] || echo "_$1"; }
 for round in $(seq "${ICEDEM_PERF_ROUNDS:-1}"); do
   for e in "${engines[@]}"; do
     precision=FP64
     [ "$e" = icedem_fp32 ] && precision="FP32 state"
     for c in "${closings[@]}"; do
       for d in "${drifts[@]}"; do
-        timeout 150 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 \
-          --items fused --closing "$c" --drift "$d" \
-          --label "$precision, closing $c, drift $d, round $round, ${card:-GPU}, CUDA, $day" -o "$out" >>"$log" 2>&1
-        echo "bench $e closing $c drift $d round $round: status $? after $SECONDS s" >>"$log"
+        for it in "${items[@]}"; do
+          timeout 150 ./"$e" bench --particles "${ICEDEM_PERF_SIZES:-1e4,1e5,1e6,4e6}" --steps 400 --warmup 200 \
+            --items "$it" --closing "$c" --drift "$d" \
+            --label "$e, $precision, items $it, closing $c, drift $d, round $round, ${card:-GPU}, CUDA, $day" -o "$out" >>"$log" 2>&1
+          echo "bench $e items $it closing $c drift $d round $round: status $? after $SECONDS s" >>"$log"
+        done
       done
     done
   done
@@ -64,46 +71,55 @@ if [ -n "${ICEDEM_PERF_BATCH:-}" ]; then
 fi
 if [ -n "${ICEDEM_PERF_JACKET:-}" ]; then
   for c in "${closings[@]}"; do
-    rm -rf "/tmp/device_perf_jacket_$c"
-    timeout 150 ./icedem run cases/bohai/jacket4_4D_45deg.toml --set run.end_time="$ICEDEM_PERF_JACKET" \
-      --set run.snapshot_interval=0 --set run.closing_kernel="\"$c\"" --set run.drift_kernel="\"${drifts[0]}\"" -q -o "/tmp/device_perf_jacket_$c" >>"$log" 2>&1
-    echo "jacket $ICEDEM_PERF_JACKET s closing $c: status $? after $SECONDS s" >>"$log"
-    cp "/tmp/device_perf_jacket_$c/summary.json" "$out/jacket_$c.json" 2>/dev/null
+    for it in "${items[@]}"; do
+      run=/tmp/device_perf_jacket_$c$(sfx "$it")
+      rm -rf "$run"
+      timeout 150 ./icedem run cases/bohai/jacket4_4D_45deg.toml --set run.end_time="$ICEDEM_PERF_JACKET" \
+        --set run.snapshot_interval=0 --set run.closing_kernel="\"$c\"" --set run.drift_kernel="\"${drifts[0]}\"" \
+        --set run.kernel_items="\"$it\"" -q -o "$run" >>"$log" 2>&1
+      echo "jacket $ICEDEM_PERF_JACKET s closing $c items $it: status $? after $SECONDS s" >>"$log"
+      cp "$run/summary.json" "$out/jacket_$c$(sfx "$it").json" 2>/dev/null
+    done
   done
 fi
 ncuParts=${ICEDEM_PERF_NCU:-all}
 if [ "$ncuParts" != 0 ] && command -v ncu >/dev/null 2>&1; then
   for c in "${closings[@]}"; do
-    [ "$(left)" -gt 130 ] || { echo "ncu closing $c: no time left" >>"$log"; continue; }
+   for it in "${items[@]}"; do
+    [ "$(left)" -gt 130 ] || { echo "ncu closing $c items $it: no time left" >>"$log"; continue; }
     # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused):
     # then 12 steps of the warm-up's end.
     per=3
     [ "${drifts[0]}" = fused ] && per=2
     timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
       --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
-      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" -o /tmp/device_perf_ncu \
-      >"$out/ncu_durations_$c.txt" 2>&1
+      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" --drift "${drifts[0]}" \
+      -o /tmp/device_perf_ncu >"$out/ncu_durations_$c$(sfx "$it").txt" 2>&1
     [ "$ncuParts" = durations ] || timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
       --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
-      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --closing "$c" --drift "${drifts[0]}" \
-      -o /tmp/device_perf_ncu >"$out/ncu_sections_$c.txt" 2>&1
-    echo "ncu closing $c: after $SECONDS s" >>"$log"
+      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" \
+      --drift "${drifts[0]}" -o /tmp/device_perf_ncu >"$out/ncu_sections_$c$(sfx "$it").txt" 2>&1
+    echo "ncu closing $c items $it: after $SECONDS s" >>"$log"
+   done
   done
 fi
-n=${#engines[@]}
+n=$((${#engines[@]} * ${#items[@]}))
 [ "${ICEDEM_PERF_HSVA:-1}" = 0 ] && engines=()
 for e in "${engines[@]}"; do
-  limit=$(($(left) / n - 10))
-  n=$((n - 1))
-  if [ "$limit" -lt 30 ]; then
-    echo "HSVA 7 s with $e: no time left" >>"$log"
-    continue
-  fi
-  rm -rf "/tmp/device_perf_$e"
-  timeout $((limit + 20)) ./"$e" run cases/hsva/cone_v380.toml --set run.snapshot_interval=0 -q \
-    --set run.closing_kernel="\"${closings[-1]}\"" --set run.drift_kernel="\"${drifts[0]}\"" \
-    --wall-limit "$limit" -o "/tmp/device_perf_$e" >>"$log" 2>&1
-  echo "HSVA 7 s with $e: status $? after $SECONDS s (wall limit $limit s)" >>"$log"
-  cp "/tmp/device_perf_$e/summary.json" "$out/v380_$e.json" 2>/dev/null
+  for it in "${items[@]}"; do
+    limit=$(($(left) / n - 10))
+    n=$((n - 1))
+    if [ "$limit" -lt 30 ]; then
+      echo "HSVA 7 s with $e items $it: no time left" >>"$log"
+      continue
+    fi
+    run=/tmp/device_perf_$e$(sfx "$it")
+    rm -rf "$run"
+    timeout $((limit + 20)) ./"$e" run cases/hsva/cone_v380.toml --set run.snapshot_interval=0 -q \
+      --set run.closing_kernel="\"${closings[-1]}\"" --set run.drift_kernel="\"${drifts[0]}\"" \
+      --set run.kernel_items="\"$it\"" --wall-limit "$limit" -o "$run" >>"$log" 2>&1
+    echo "HSVA 7 s with $e items $it: status $? after $SECONDS s (wall limit $limit s)" >>"$log"
+    cp "$run/summary.json" "$out/v380_$e$(sfx "$it").json" 2>/dev/null
+  done
 done
 echo "done after $SECONDS s" >>"$log"

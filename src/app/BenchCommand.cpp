@@ -41,10 +41,12 @@ std::string csvQuoted(const std::string &text) {
 /// lower-id particle: half the intact rows) and writes its state and its force and torque into
 /// both rows; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row is
 /// evaluated from its own particle and writes only its own state, and no bond forces go through
-/// memory. With the wall list (ClosingItems::WallList) a particle reads its list entry instead of
-/// its wall histories; the listed particles' wall work is left out (a small fraction of a sheet).
-double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, int walls,
-                               bool fused, ClosingItems closingForm, bool fusedDrift) {
+/// memory. A candidate without an intact bond reads its history, and writes it only while it
+/// touches (`touching`: the mean number of such candidates a particle; one apart keeps its zero).
+/// With the wall list (ClosingItems::WallList) a particle reads its list entry instead of its wall
+/// histories; the listed particles' wall work is left out (a small fraction of a sheet).
+double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, double touching,
+                               int walls, bool fused, ClosingItems closingForm, bool fusedDrift) {
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R; // shear, bending, twist
   // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
@@ -59,7 +61,7 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                                         + 2 * 48);      // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
-  const double contacts = 4 + candidates * 4 + unbonded * 2 * 3 * R            // count; partner; history r+w
+  const double contacts = 4 + candidates * 4 + (unbonded + touching) * 3 * R   // count; partner; history r, w
                           + (fused ? 0.0 : rows + intactBondsPerParticle * 48) // the rows' force and torque
                           + 2 * 24;                                            // f t
   const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
@@ -209,9 +211,9 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
-      const double traffic = trafficBytesPerParticle(sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(),
-                                                     o.batch, sim.kernelItems() == KernelItems::Fused,
-                                                     resolveClosingItems(sim.closingItems()), params.fusedDrift);
+      const double traffic = trafficBytesPerParticle(
+          sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), sim.meanTouchingCandidates(), o.batch,
+          sim.kernelItems() == KernelItems::Fused, resolveClosingItems(sim.closingItems()), params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

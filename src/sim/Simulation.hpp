@@ -150,6 +150,8 @@ public:
   long long stateBytes() const;
   /// Mean number of contact candidates per particle (the current Verlet list).
   double meanContactCandidates() const;
+  /// Mean number of a particle's candidates without an intact bond that touch it now.
+  double meanTouchingCandidates() const;
   int bondCapacity() const { return bonds_.capacity; }
   /// The work items the bond and contact kernels take (KernelItems::Auto resolved by backend when
   /// the engine is made; fixed for the engine's life).
