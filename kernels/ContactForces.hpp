@@ -60,12 +60,10 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState
       iIsA ? pairContact<Law>(ps, law, i, j, h, dt, touching) : pairContact<Law>(ps, law, j, i, h, dt, touching);
   // A pair apart gets a zero history (Vec3{}); where the slot holds those bits already, as it does
   // from the step after the pair parted, the store is left out: the slot keeps the same bits.
-  if (!touching) {
-    if (!positiveZero(h))
-      store3(cs.history, i, s, r.history);
+  if (touching || !positiveZero(h))
+    store3(cs.history, i, s, r.history);
+  if (!touching)
     return false;
-  }
-  store3(cs.history, i, s, r.history);
   f = iIsA ? r.forceOnA : -r.forceOnA; // the exact negation: adding it is subtracting forceOnA
   t = iIsA ? r.torqueOnA : r.torqueOnB;
   return true;
