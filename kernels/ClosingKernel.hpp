@@ -1,10 +1,11 @@
 #pragma once
 /// \brief The last kernel of a step ("icedem::water_kick" or "icedem::walls_water_kick"): per
-/// particle, the water force, the wall and structure contacts, the second half kick, and the displacement that the next
-/// drift will give (or, with ClosingSettings::drift, that half kick and drift), all in one pass. It reduces the
-/// reaction force on every wall (3 sums per wall) and the largest squared displacement since the last contact-list
-/// build that the particles will have after the next drift (a maximum). The host reads this one array per step: the
-/// structure's load and the rebuild decision of the next step cost one round trip.
+/// particle, the water force, the wall and structure contacts, the second half kick, and the
+/// displacement that the next drift will give (or, with ClosingSettings::drift, that half kick and
+/// drift), all in one pass. It reduces the reaction force on every wall (3 sums per wall) and the
+/// largest squared displacement since the last contact-list build that the particles will have
+/// after the next drift (a maximum). The host reads this one array per step: the structure's load
+/// and the rebuild decision of the next step cost one round trip.
 ///
 /// The wall forces are summed in fixed point (integers of kForceQuantum = 2^-24 N): an integer
 /// sum does not depend on its order, so the load on the structure, and with it the whole

@@ -1,11 +1,21 @@
 #pragma once
 /// \brief Whole-system reductions: energies, momenta, fastest particle, non-finite values
-/// (kernels "icedem::diagnostics", "icedem::bond_energy").
+/// (kernels "icedem::diagnostics", "icedem::bond_energy", "icedem::count_touching").
 #include "BondForces.hpp"
 #include "ContactForces.hpp"
 #include "Reduce.hpp"
 
 namespace icedem {
+
+/// \brief The overlap of particle i with the candidate in its slot s (device code); 0 for a pair
+/// joined by an intact bond, which has no contact.
+KOKKOS_INLINE_FUNCTION double unbondedOverlap(const ParticleState &ps, const BondState &bs, const ContactState &cs,
+                                              int i, int s) {
+  const int j = cs.partner(i, s);
+  if (intactBondBetween(bs, i, j))
+    return 0.0;
+  return ps.radius(i) + ps.radius(j) - norm(load3(ps.x, j) - load3(ps.x, i));
+}
 
 /// \brief Reduced quantities of the particle system.
 struct Diagnostics {
@@ -98,18 +108,31 @@ double computePotentialEnergy(Law, const ParticleState &ps, const BondState &bs,
         }
         const int count = cs.count(i) < ccap ? cs.count(i) : ccap;
         for (int s = 0; s < count; ++s) {
-          const int j = cs.partner(i, s);
-          if (intactBondBetween(bs, i, j))
-            continue;
-          const double overlap = ps.radius(i) + ps.radius(j) - norm(load3(ps.x, j) - load3(ps.x, i));
+          const double overlap = unbondedOverlap(ps, bs, cs, i, s);
           if (overlap <= 0.0)
             continue;
+          const int j = cs.partner(i, s);
           const Vec3 h = load3(cs.history, i, s);
           sum += 0.5 * Law::energy(contactLaw, ps.radius(i), ps.radius(j), overlap, dot(h, h));
         }
       },
       e);
   return e;
+}
+
+/// \brief Candidates without an intact bond that touch their particle now, over the owned
+/// particles (each pair counted from both sides).
+inline long long countTouchingCandidates(const ParticleState &ps, const BondState &bs, const ContactState &cs) {
+  long long total = 0;
+  Kokkos::parallel_reduce(
+      "icedem::count_touching", RangePolicy(0, ps.nOwned),
+      KOKKOS_LAMBDA(const int i, long long &sum) {
+        const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
+        for (int s = 0; s < count; ++s)
+          sum += unbondedOverlap(ps, bs, cs, i, s) > 0.0 ? 1 : 0;
+      },
+      total);
+  return total;
 }
 
 } // namespace icedem

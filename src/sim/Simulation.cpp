@@ -491,22 +491,8 @@ double Simulation::meanContactCandidates() const {
 }
 
 double Simulation::meanTouchingCandidates() const {
-  long long total = 0;
-  const ParticleState ps = particles_;
-  const BondState bs = bonds_;
-  const ContactState cs = contacts_;
-  Kokkos::parallel_reduce(
-      "icedem::count_touching", RangePolicy(0, ps.nOwned),
-      KOKKOS_LAMBDA(const int i, long long &sum) {
-        const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
-        for (int s = 0; s < count; ++s) {
-          const int j = cs.partner(i, s);
-          if (!intactBondBetween(bs, i, j) && ps.radius(i) + ps.radius(j) > norm(load3(ps.x, j) - load3(ps.x, i)))
-            ++sum;
-        }
-      },
-      total);
-  return ps.nOwned > 0 ? double(total) / double(ps.nOwned) : 0.0;
+  const long long total = countTouchingCandidates(particles_, bonds_, contacts_);
+  return particles_.nOwned > 0 ? double(total) / double(particles_.nOwned) : 0.0;
 }
 
 long long Simulation::hostBytesFree() {
