@@ -21,6 +21,45 @@ KOKKOS_INLINE_FUNCTION bool intactBondBetween(const BondState &bs, int i, int j)
   return false;
 }
 
+/// \brief Particle i's bond row as the contact loop's test needs it, loaded once into registers:
+/// the row's partners up to its end (-1 past it) and a bit per slot set while that bond holds.
+/// Rows of up to kSlots slots (every lattice of the cases: 4, 6 or 8) are held whole; a longer row
+/// is scanned in memory for each candidate (intactBondBetween). The answer is intactBondBetween's
+/// for every row: the first slot whose partner is j decides.
+struct BondRowTest {
+  static constexpr int kSlots = 8;
+  int partner[kSlots];
+  unsigned intactSlots = 0u;
+  bool held = false;
+
+  KOKKOS_INLINE_FUNCTION BondRowTest(const BondState &bs, int i) : held(bs.capacity <= kSlots) {
+    bool ended = !held;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+    for (int s = 0; s < kSlots; ++s) {
+      const int p = ended || s >= bs.capacity ? -1 : bs.partner(i, s);
+      ended = ended || p < 0;
+      partner[s] = p;
+      if (p >= 0 && bs.intact(i, s) != 0)
+        intactSlots |= 1u << s;
+    }
+  }
+
+  /// True when i and j share an intact bond (j >= 0).
+  KOKKOS_INLINE_FUNCTION bool intactBondTo(const BondState &bs, int i, int j) const {
+    if (!held)
+      return intactBondBetween(bs, i, j);
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
+    for (int s = 0; s < kSlots; ++s)
+      if (partner[s] == j)
+        return ((intactSlots >> s) & 1u) != 0u;
+    return false;
+  }
+};
+
 /// \brief Contact of spheres a and b (canonical order) with tangential history h.
 template <class Law>
 KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const ContactLaw &law, int a, int b,
@@ -42,17 +81,15 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
   return evaluateContact<Law>(law, ra, rb, ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb, spin);
 }
 
-/// \brief The contact of particle i with the candidate in its slot s (device code): writes the
-/// slot's new tangential history and, when the pair touches, the force and torque on i (true).
+/// \brief The contact of particle i with the candidate j in its slot s, a pair without an intact
+/// bond (device code): writes the slot's new tangential history and, when the pair touches, the
+/// force and torque on i (true). A bonded pair has no contact history: its slot's history is zero
+/// from the pair's first candidate row on (a new pair starts at zero, a rebuild carries the zero
+/// by partner id) and is written only once the bond has broken, and bonds never form again; so
+/// the caller passes over a bonded pair's slot and nothing is stored.
 template <class Law>
-KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const BondState &bs, const ContactState &cs,
-                                        const ContactLaw &law, double dt, int i, int s, Vec3 &f, Vec3 &t) {
-  const int j = cs.partner(i, s);
-  // A bonded pair has no contact history: its slot's history is zero from the pair's first
-  // candidate row on (a new pair starts at zero, a rebuild carries the zero by partner id) and
-  // is written only once the bond has broken, and bonds never form again. So nothing is stored.
-  if (intactBondBetween(bs, i, j))
-    return false;
+KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactState &cs, const ContactLaw &law,
+                                        double dt, int i, int s, int j, Vec3 &f, Vec3 &t) {
   const bool iIsA = ps.id(i) < ps.id(j);
   bool touching = false;
   const Vec3 h = load3(cs.history, i, s);
@@ -100,9 +137,31 @@ template <class Law, bool Fused> struct ParticleForces {
     else
       gatherBondForces(bs, i, fb, tb);
     const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
+    const BondRowTest bonds(bs, i); // after the bonds: one that broke this step counts as broken
+    // A first pass over the first 32 slots stores nothing, so that their loads need not wait on
+    // stores: it marks the slots with work, a pair without an intact bond that is within a margin
+    // of touching or whose history is not yet +0.0. The margin (a gap of 1e-6 of the radii's sum)
+    // is far beyond round-off, so every slot that touches or stores is marked: the second pass
+    // evaluates the marked slots in slot order and gives the bits of evaluating every slot.
+    const int screened = count < 32 ? count : 32;
+    unsigned work = 0u;
+    const Vec3 xi = load3(ps.x, i);
+    const double ri = ps.radius(i);
+    for (int s = 0; s < screened; ++s) {
+      const int j = cs.partner(i, s);
+      if (bonds.intactBondTo(bs, i, j))
+        continue;
+      const Vec3 d = load3(ps.x, j) - xi;
+      const double reach = (1.0 + 1e-6) * (ri + ps.radius(j));
+      if (dot(d, d) < reach * reach || !positiveZero(load3(cs.history, i, s)))
+        work |= 1u << s;
+    }
     for (int s = 0; s < count; ++s) {
+      const int j = cs.partner(i, s);
+      if (s < screened ? ((work >> s) & 1u) == 0u : bonds.intactBondTo(bs, i, j))
+        continue;
       Vec3 fc, tc;
-      if (slotContact<Law>(ps, bs, cs, law, dt, i, s, fc, tc)) {
+      if (slotContact<Law>(ps, cs, law, dt, i, s, j, fc, tc)) {
         f += fc;
         t += tc;
       }

@@ -11,6 +11,7 @@ else()
     main.cpp
     ForceLawTest.cpp
     ContactPhysicsTest.cpp
+    ContactKernelTest.cpp
     BondTest.cpp
     NeighborTest.cpp
     ConservationTest.cpp
