@@ -19,13 +19,14 @@
 # ICEDEM_PERF_DRIFT lists the drift forms of the bench at the sizes (default "fused"; for example
 # "fused separate"); the other measurements take the first. ICEDEM_PERF_NCU=durations measures only
 # the kernel durations with Nsight Compute (not its sections), ICEDEM_PERF_NCU=0 neither.
-# ICEDEM_PERF_ENGINES names the engines to time (default: every one in the bundle).
+# ICEDEM_PERF_ENGINES names the engines to time (default: every one in the bundle),
+# ICEDEM_PERF_HSVA_ENGINES those of the HSVA runs (default: the timed ones).
 # ICEDEM_PERF_ITEMS lists the fused kernel's forms (default "fused"; for example "fused slot"):
 # the bench, the jacket, ncu and the HSVA runs take each in turn (files of a form other than fused
 # end in _FORM).
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,23p' "$0" >&2
+  sed -n '2,26p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
@@ -103,6 +104,7 @@ if [ "$ncuParts" != 0 ] && command -v ncu >/dev/null 2>&1; then
    done
   done
 fi
+[ -n "${ICEDEM_PERF_HSVA_ENGINES:-}" ] && engines=($ICEDEM_PERF_HSVA_ENGINES)
 n=$((${#engines[@]} * ${#items[@]}))
 [ "${ICEDEM_PERF_HSVA:-1}" = 0 ] && engines=()
 for e in "${engines[@]}"; do
