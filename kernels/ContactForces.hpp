@@ -21,24 +21,22 @@ KOKKOS_INLINE_FUNCTION bool intactBondBetween(const BondState &bs, int i, int j)
   return false;
 }
 
-/// \brief Particle i's bond row as the contact loop's test needs it. On a host backend the row is
-/// loaded once into registers: the partners up to its end (-1 past it) and a bit per slot set while
-/// that bond holds, for rows of up to kSlots slots (every lattice of the cases has 4, 6 or 8); a
-/// longer row, and every row on a GPU backend, is scanned in memory for each candidate
-/// (intactBondBetween). The answer is intactBondBetween's for every row: the first slot whose
-/// partner is j decides.
+/// \brief Particle i's bond row as the contact loop's test needs it, loaded once into registers:
+/// the row's partners up to its end (-1 past it) and a bit per slot set while that bond holds.
+/// Rows of up to kSlots slots (every lattice of the cases: 4, 6 or 8) are held whole; a longer row
+/// is scanned in memory for each candidate (intactBondBetween). The answer is intactBondBetween's
+/// for every row: the first slot whose partner is j decides.
 struct BondRowTest {
   static constexpr int kSlots = 8;
-  /// True on the backends that run on the host: there rows are held in registers.
-  static constexpr bool kOnThisBackend = Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
   int partner[kSlots];
   unsigned intactSlots = 0u;
   bool held = false;
 
-  KOKKOS_INLINE_FUNCTION BondRowTest(const BondState &bs, int i) : held(kOnThisBackend && bs.capacity <= kSlots) {
-    if (!held)
-      return;
-    bool ended = false;
+  KOKKOS_INLINE_FUNCTION BondRowTest(const BondState &bs, int i) : held(bs.capacity <= kSlots) {
+    bool ended = !held;
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
     for (int s = 0; s < kSlots; ++s) {
       const int p = ended || s >= bs.capacity ? -1 : bs.partner(i, s);
       ended = ended || p < 0;
@@ -52,6 +50,9 @@ struct BondRowTest {
   KOKKOS_INLINE_FUNCTION bool intactBondTo(const BondState &bs, int i, int j) const {
     if (!held)
       return intactBondBetween(bs, i, j);
+#if defined(__CUDA_ARCH__)
+#pragma unroll
+#endif
     for (int s = 0; s < kSlots; ++s)
       if (partner[s] == j)
         return ((intactSlots >> s) & 1u) != 0u;
@@ -105,11 +106,18 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactSt
   return true;
 }
 
+/// \brief Whether the contact loop screens a particle's candidates first (ParticleForces): on a
+/// GPU backend, where the screening pass's loads run ahead of the stores; not on a host backend,
+/// where it costs more than it saves.
+constexpr bool kScreenCandidates = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
+
 /// \brief One particle's force and torque (device code): its bonds summed in slot order, either
 /// from its rows' forces (the bond kernel has run) or, Fused, evaluated from its own end
 /// (ownSideBondForces), then its touching candidates in slot order; written to f and t. Fused, the
-/// items past the owned particles are the wall list's entries (ListedWallForces).
-template <class Law, bool Fused> struct ParticleForces {
+/// items past the owned particles are the wall list's entries (ListedWallForces). Screened, a
+/// first pass over the first 32 candidate slots stores nothing and marks the slots with work, and
+/// the second evaluates those; the same bits as evaluating every slot.
+template <class Law, bool Fused, bool Screened = kScreenCandidates> struct ParticleForces {
   ParticleState ps;
   BondState bs;
   ContactState cs;
@@ -137,9 +145,29 @@ template <class Law, bool Fused> struct ParticleForces {
       gatherBondForces(bs, i, fb, tb);
     const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
     const BondRowTest bonds(bs, i); // after the bonds: one that broke this step counts as broken
+    // Screened, the first pass over the first 32 slots stores nothing, so that its loads need not
+    // wait on stores: it marks the slots with work, a pair without an intact bond that is within a
+    // margin of touching or whose history is not yet +0.0. The margin (a gap of 1e-6 of the radii's
+    // sum) is far beyond round-off, so every slot that touches or stores is marked: the second
+    // pass evaluates the marked slots in slot order and gives the bits of evaluating every slot.
+    const int screened = Screened ? (count < 32 ? count : 32) : 0;
+    unsigned work = 0u;
+    if constexpr (Screened) {
+      const Vec3 xi = load3(ps.x, i);
+      const double ri = ps.radius(i);
+      for (int s = 0; s < screened; ++s) {
+        const int j = cs.partner(i, s);
+        if (bonds.intactBondTo(bs, i, j))
+          continue;
+        const Vec3 d = load3(ps.x, j) - xi;
+        const double reach = (1.0 + 1e-6) * (ri + ps.radius(j));
+        if (dot(d, d) < reach * reach || !positiveZero(load3(cs.history, i, s)))
+          work |= 1u << s;
+      }
+    }
     for (int s = 0; s < count; ++s) {
       const int j = cs.partner(i, s);
-      if (bonds.intactBondTo(bs, i, j))
+      if (s < screened ? ((work >> s) & 1u) == 0u : bonds.intactBondTo(bs, i, j))
         continue;
       Vec3 fc, tc;
       if (slotContact<Law>(ps, cs, law, dt, i, s, j, fc, tc)) {
