@@ -103,7 +103,8 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
   bs.allocate(n, 1);
   ContactState cs;
   cs.allocate(n, 4, 1);
-  auto x = Kokkos::create_mirror_view(ps.x);
+  auto x = Kokkos::create_mirror(ps.x);       // copies of their own, also on a host backend
+  auto flipped = Kokkos::create_mirror(ps.x); // pairs apart touch, touching pairs part by 0.01 r
   auto v = Kokkos::create_mirror_view(ps.v);
   auto w = Kokkos::create_mirror_view(ps.w);
   auto radius = Kokkos::create_mirror_view(ps.radius);
@@ -123,11 +124,13 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     u = (1.0 / norm(u)) * u;
     const double gap = k % 16 == 0 ? 0.0 : (unit(rng) < 0 ? -1.0 : 1.0) * r * std::pow(10.0, exponent(rng));
     const Vec3 ca{10.0 * r * (k % 64), 10.0 * r * (k / 64), 0.0};
-    const Vec3 cb = ca + (ra + rb + gap) * u;
-    const double pa[3] = {ca.x, ca.y, ca.z}, pb[3] = {cb.x, cb.y, cb.z};
+    const Vec3 cb = ca + (ra + rb + gap) * u, cf = ca + (ra + rb + (gap > 0.0 ? -gap : 0.01 * r)) * u;
+    const double pa[3] = {ca.x, ca.y, ca.z}, pb[3] = {cb.x, cb.y, cb.z}, pf[3] = {cf.x, cf.y, cf.z};
     for (int c = 0; c < 3; ++c) {
       x(a, c) = pa[c];
       x(b, c) = pb[c];
+      flipped(a, c) = pa[c];
+      flipped(b, c) = pf[c];
       v(a, c) = 0.1 * unit(rng);
       v(b, c) = 0.1 * unit(rng);
       w(a, c) = unit(rng);
@@ -169,7 +172,9 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
   law.modulus = 1e9;
   law.zeta = 0.2;
   law.mu = 0.4;
-  // Each form of the loop from copies of the same histories, against the plain loop.
+  // Each form of the loop from copies of the same histories, against the plain loop, for two
+  // steps: in the second the pairs apart touch and the touching pairs part by 0.01 r, beyond the
+  // screening pass's margin, so that the histories they stored must be zeroed.
   auto compare = [&](auto tag, auto screenedTag) {
     using Law = decltype(tag);
     constexpr bool kScreened = decltype(screenedTag)::value;
@@ -181,32 +186,36 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     loop.history = HistoryView("icedem::test_history", n, cs.capacity);
     Kokkos::deep_copy(loop.history, cs.history);
     Vec3View f("icedem::test_f", n), t("icedem::test_t", n);
-    Kokkos::parallel_for("icedem::test_every_slot", RangePolicy(0, n), EverySlot<Law>{ps, bs, plain, law, dt, f, t});
-    Kokkos::parallel_for(
-        "icedem::test_contacts", RangePolicy(0, n),
-        ParticleForces<Law, false, kScreened>{ps, bs, loop, BondLaw{}, law, dt, ListedWallForces<Law>{}});
-    Kokkos::fence();
-    auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
-    auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);
-    auto sf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
-    auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
-    auto hh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plain.history);
-    auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), loop.history);
-    long long differ = 0, touching = 0, apart = 0;
-    for (int i = 0; i < n; ++i) {
-      bool any = false;
-      for (int c = 0; c < 3; ++c) {
-        differ += doubleBits(hf(i, c)) != doubleBits(sf(i, c)) || doubleBits(ht(i, c)) != doubleBits(st(i, c));
-        any = any || hf(i, c) != 0.0;
-        for (int s = 0; s < 3; ++s)
-          differ += doubleBits(hh(i, s, c)) != doubleBits(sh(i, s, c));
+    for (int step = 0; step < 2; ++step) {
+      Kokkos::deep_copy(ps.x, step == 0 ? x : flipped);
+      Kokkos::parallel_for("icedem::test_every_slot", RangePolicy(0, n), EverySlot<Law>{ps, bs, plain, law, dt, f, t});
+      Kokkos::parallel_for(
+          "icedem::test_contacts", RangePolicy(0, n),
+          ParticleForces<Law, false, kScreened>{ps, bs, loop, BondLaw{}, law, dt, ListedWallForces<Law>{}});
+      Kokkos::fence();
+      auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
+      auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);
+      auto sf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
+      auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
+      auto hh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plain.history);
+      auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), loop.history);
+      long long differ = 0, touching = 0, apart = 0;
+      for (int i = 0; i < n; ++i) {
+        bool any = false;
+        for (int c = 0; c < 3; ++c) {
+          differ += doubleBits(hf(i, c)) != doubleBits(sf(i, c)) || doubleBits(ht(i, c)) != doubleBits(st(i, c));
+          any = any || hf(i, c) != 0.0;
+          for (int s = 0; s < 3; ++s)
+            differ += doubleBits(hh(i, s, c)) != doubleBits(sh(i, s, c));
+        }
+        (any ? touching : apart) += 1;
       }
-      (any ? touching : apart) += 1;
+      EXPECT_EQ(differ, 0) << (kScreened ? "screened" : "not screened") << ", step " << step;
+      // Both kinds of pair are there: about half the gaps are overlaps.
+      EXPECT_GT(touching, n / 4);
+      EXPECT_GT(apart, n / 4);
     }
-    EXPECT_EQ(differ, 0) << (kScreened ? "screened" : "not screened");
-    // Both kinds of pair are there: about half the gaps are overlaps.
-    EXPECT_GT(touching, n / 4);
-    EXPECT_GT(apart, n / 4);
+    Kokkos::deep_copy(ps.x, x);
   };
   compare(HertzMindlin{}, std::true_type{});
   compare(HertzMindlin{}, std::false_type{});
