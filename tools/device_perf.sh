@@ -20,13 +20,14 @@
 # "fused separate"); the other measurements take the first. ICEDEM_PERF_NCU=durations measures only
 # the kernel durations with Nsight Compute (not its sections), ICEDEM_PERF_NCU=0 neither.
 # ICEDEM_PERF_ENGINES names the engines to time (default: every one in the bundle),
-# ICEDEM_PERF_HSVA_ENGINES those of the HSVA runs (default: the timed ones).
+# ICEDEM_PERF_HSVA_ENGINES those of the HSVA runs (default: the timed ones), ICEDEM_PERF_NCU_ENGINES
+# those Nsight Compute measures (default: icedem; another engine's files: ncu_durations_ENGINE_FORM.txt).
 # ICEDEM_PERF_ITEMS lists the fused kernel's forms (default "fused"; for example "fused slot"):
 # the bench, the jacket, ncu and the HSVA runs take each in turn (files of a form other than fused
 # end in _FORM).
 set -uo pipefail
 if [ $# -lt 2 ]; then
-  sed -n '2,26p' "$0" >&2
+  sed -n '2,27p' "$0" >&2
   exit 2
 fi
 bundle=$(cd "$1" && pwd) out=$2 deadline=${3:-560}
@@ -84,24 +85,29 @@ if [ -n "${ICEDEM_PERF_JACKET:-}" ]; then
   done
 fi
 ncuParts=${ICEDEM_PERF_NCU:-all}
+ncuEngines=(${ICEDEM_PERF_NCU_ENGINES:-icedem})
 if [ "$ncuParts" != 0 ] && command -v ncu >/dev/null 2>&1; then
-  for c in "${closings[@]}"; do
-   for it in "${items[@]}"; do
-    [ "$(left)" -gt 130 ] || { echo "ncu closing $c items $it: no time left" >>"$log"; continue; }
-    # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused):
-    # then 12 steps of the warm-up's end.
-    per=3
-    [ "${drifts[0]}" = fused ] && per=2
-    timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
-      --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
-      ./icedem bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" --drift "${drifts[0]}" \
-      -o /tmp/device_perf_ncu >"$out/ncu_durations_$c$(sfx "$it").txt" 2>&1
-    [ "$ncuParts" = durations ] || timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
-      --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
-      --launch-count $per ./icedem bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" \
-      --drift "${drifts[0]}" -o /tmp/device_perf_ncu >"$out/ncu_sections_$c$(sfx "$it").txt" 2>&1
-    echo "ncu closing $c items $it: after $SECONDS s" >>"$log"
-   done
+  for e in "${ncuEngines[@]}"; do
+    pre=
+    [ "$e" = icedem ] || pre=${e}_
+    for c in "${closings[@]}"; do
+      for it in "${items[@]}"; do
+        [ "$(left)" -gt 130 ] || { echo "ncu $e closing $c items $it: no time left" >>"$log"; continue; }
+        # The launches of the 200 warm-up steps skipped (3 kernels a step, 2 with the drift fused):
+        # then 12 steps of the warm-up's end.
+        per=3
+        [ "${drifts[0]}" = fused ] && per=2
+        timeout 60 ncu --clock-control none --launch-skip $((200 * per)) --launch-count $((12 * per)) \
+          --metrics gpu__time_duration.sum,sm__cycles_active.max,sm__cycles_active.avg,sm__cycles_active.min,gpc__cycles_elapsed.max \
+          ./"$e" bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" --drift "${drifts[0]}" \
+          -o /tmp/device_perf_ncu >"$out/ncu_durations_$pre$c$(sfx "$it").txt" 2>&1
+        [ "$ncuParts" = durations ] || timeout 60 ncu --clock-control none --section LaunchStats --section Occupancy --section SpeedOfLight \
+          --section WarpStateStats --section SchedulerStats --section MemoryWorkloadAnalysis --launch-skip $((200 * per)) \
+          --launch-count $per ./"$e" bench --particles 1e4 --warmup 200 --steps 10 --items "$it" --closing "$c" \
+          --drift "${drifts[0]}" -o /tmp/device_perf_ncu >"$out/ncu_sections_$pre$c$(sfx "$it").txt" 2>&1
+        echo "ncu $e closing $c items $it: after $SECONDS s" >>"$log"
+      done
+    done
   done
 fi
 [ -n "${ICEDEM_PERF_HSVA_ENGINES:-}" ] && engines=($ICEDEM_PERF_HSVA_ENGINES)
