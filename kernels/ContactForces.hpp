@@ -107,8 +107,8 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactSt
 }
 
 /// \brief Whether the contact loop screens a particle's candidates first (ParticleForces): on a
-/// GPU backend, where the screening pass's loads run ahead of the stores; not on a host backend,
-/// where it costs more than it saves.
+/// GPU backend, where it measured 0.95-0.98x the step from 1e6 particles up; not on a host
+/// backend, where it gave the bond row test's gain back (docs/performance.md).
 constexpr bool kScreenCandidates = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 
 /// \brief One particle's force and torque (device code): its bonds summed in slot order, either

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdint>
 #include <random>
 #include <type_traits>
 
@@ -215,7 +214,6 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
       EXPECT_GT(touching, n / 4);
       EXPECT_GT(apart, n / 4);
     }
-    Kokkos::deep_copy(ps.x, x);
   };
   compare(HertzMindlin{}, std::true_type{});
   compare(HertzMindlin{}, std::false_type{});
