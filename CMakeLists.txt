@@ -91,6 +91,7 @@ add_library(icedem_core STATIC
   src/sim/Simulation.cpp
   src/sim/Distributed.cpp
   src/sim/MemoryWatch.cpp
+  src/sim/QueueMark.cpp
   src/geometry/Builders.cpp
   src/physics/CaseLaws.cpp
   src/analysis/ThreePointBending.cpp

@@ -5,7 +5,8 @@
 /// drift), all in one pass. It reduces the reaction force on every wall (3 sums per wall) and the
 /// largest squared displacement since the last contact-list build that the particles will have
 /// after the next drift (a maximum). The host reads this one array per step: the structure's load
-/// and the rebuild decision of the next step cost one round trip.
+/// and the rebuild decision of the next step. On a GPU the next step's bond and contact kernel
+/// may already run while it does (Simulation::step, forcesAhead).
 ///
 /// The wall forces are summed in fixed point (integers of kForceQuantum = 2^-24 N): an integer
 /// sum does not depend on its order, so the load on the structure, and with it the whole
@@ -237,50 +238,62 @@ inline ClosingTeams closingTeamsFor(int n, bool device) {
   return {kSize, per, std::max(1, (n + per - 1) / per)};
 }
 
+/// \brief Memory that the device writes and the host reads without a copy, for the closing sums:
+/// on CUDA page-locked host memory, into which the reduction's last block writes them (no copy and
+/// no wait at the launch: the host waits for the kernel when it needs them); on a host backend the
+/// host's memory.
+#if defined(KOKKOS_ENABLE_CUDA)
+using SumsSpace = Kokkos::CudaHostPinnedSpace;
+#else
+using SumsSpace = Kokkos::HostSpace;
+#endif
+
 /// \brief The closing reduction of per-particle kernel `k` (ClosingKernel or
-/// ListedClosingKernel, its sums 3 a wall + 1) under `label`: over teams with its sums a value of
+/// ListedClosingKernel, its sums 3 a wall + 1) under `label`, into `sums` (3 nWalls + 1 integers in
+/// SumsSpace memory, there once the kernel has finished): over teams with its sums a value of
 /// fixed size where `teams` is set and the walls are 1 (a single structure) or 4 (a four-leg jacket
 /// or four single structures as a batch), otherwise one RangePolicy reduction of a runtime-sized
 /// array. The same integers either way.
 template <class Inner>
-void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *packed) {
+void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *sums) {
+  using Unmanaged = Kokkos::MemoryTraits<Kokkos::Unmanaged>;
   const auto overTeams = [&](auto n) {
     constexpr int N = decltype(n)::value;
     using Kernel = TeamClosingKernel<Inner, N>;
     const ClosingTeams cut = closingTeamsFor(nOwned, kDeviceMemory);
-    FixedClosingSums<N> sums;
-    Kokkos::parallel_reduce(label, typename Kernel::Policy(cut.league, cut.size), Kernel{k, nOwned, cut.perTeam}, sums);
-    for (int c = 0; c < N; ++c)
-      packed[c] = sums.v[c];
+    const Kokkos::View<FixedClosingSums<N>, SumsSpace, Unmanaged> out(reinterpret_cast<FixedClosingSums<N> *>(sums));
+    Kokkos::parallel_reduce(label, typename Kernel::Policy(cut.league, cut.size), Kernel{k, nOwned, cut.perTeam}, out);
   };
   if (teams && nWalls == 1)
     overTeams(std::integral_constant<int, 4>{});
   else if (teams && nWalls == 4)
     overTeams(std::integral_constant<int, 13>{});
   else
-    Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k, packed);
+    Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k,
+                            Kokkos::View<long long *, SumsSpace, Unmanaged>(sums, 3 * nWalls + 1));
 }
 
-/// \brief Runs the closing kernel. `packed` receives 3 fixed-point force sums per wall (units of
-/// kForceQuantum), then the bits of the largest squared displacement since the last build that
-/// the next drift will give (bitsDouble turns them back). `form` is ClosingItems::Reduce or
-/// ClosingItems::ReduceTeams (the same sums as a fixed-size value reduced over teams, with one
-/// wall or four; otherwise as Reduce): the same integers either way.
+/// \brief Runs the closing kernel. `sums` (SumsSpace memory, read once the kernel has finished)
+/// receives 3 fixed-point force sums per wall (units of kForceQuantum), then the bits of the
+/// largest squared displacement since the last build that the next drift will give (bitsDouble
+/// turns them back). `form` is ClosingItems::Reduce or ClosingItems::ReduceTeams (the same sums as
+/// a fixed-size value reduced over teams, with one wall or four; otherwise as Reduce): the same
+/// integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-               const ClosingSettings &settings, ClosingItems form, long long *packed) {
+               const ClosingSettings &settings, ClosingItems form, long long *sums) {
   const ClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings};
-  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, packed);
+  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, sums);
 }
 
 /// \brief The closing kernel after the listed wall forces (ClosingItems::WallList,
 /// "icedem::water_kick"): over all particles without the wall code, adding up the listed
-/// reactions; the same integers in `packed` as closeStep. On a GPU the team reduction where the
+/// reactions; the same integers in `sums` as closeStep. On a GPU the team reduction where the
 /// walls are 1 or 4.
 inline void closeStepListed(const ParticleState &ps, const ClosingSettings &settings, const WallList &list,
-                            long long *packed) {
+                            long long *sums) {
   const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list};
-  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, packed);
+  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums);
 }
 
 } // namespace icedem

@@ -111,6 +111,17 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactSt
 /// backend, where it gave the bond row test's gain back (docs/performance.md).
 constexpr bool kScreenCandidates = !Kokkos::SpaceAccessibility<Kokkos::HostSpace, MemSpace>::accessible;
 
+/// \brief The guard of a bond and contact kernel launched before the host has read the closing
+/// sums of the step before (SimParams::forcesAhead): where those sums say that the particles will
+/// have moved more than half the skin since the contact list was built, the kernel does nothing,
+/// and the host rebuilds the list and launches it again. The test is the host's own, on the same
+/// bits. Without `displacement2` the kernel always runs.
+struct RebuildGuard {
+  const long long *displacement2 = nullptr; ///< the closing sums' largest squared displacement (its bits)
+  double limit = 0.0;                       ///< the square of half the skin
+  KOKKOS_INLINE_FUNCTION bool due() const { return displacement2 != nullptr && bitsDouble(*displacement2) > limit; }
+};
+
 /// \brief One particle's force and torque (device code): its bonds summed in slot order, either
 /// from its rows' forces (the bond kernel has run) or, Fused, evaluated from its own end
 /// (ownSideBondForces), then its touching candidates in slot order; written to f and t. Fused, the
@@ -125,8 +136,13 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
   ContactLaw law;
   double dt;
   ListedWallForces<Law> walls; ///< Fused: the wall list's entries, items nOwned on
+  RebuildGuard guard;          ///< Fused: nothing is done where a rebuild is due
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if constexpr (Fused) {
+      if (guard.due())
+        return;
+    }
     if constexpr (Fused) {
       if (i >= ps.nOwned) {
         walls(i - ps.nOwned);
@@ -188,8 +204,9 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
 template <class Law>
 void computeContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                           const ContactLaw &law, double dt) {
-  Kokkos::parallel_for("icedem::contacts", RangePolicy(0, ps.nOwned),
-                       ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{}});
+  Kokkos::parallel_for(
+      "icedem::contacts", RangePolicy(0, ps.nOwned),
+      ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}});
 }
 
 /// \brief Bond and contact forces of every owned particle in one kernel (KernelItems::Fused,
@@ -199,14 +216,16 @@ void computeContactForces(Law, const ParticleState &ps, const BondState &bs, con
 /// computeBondForces followed by computeContactForces: the same sums in the same order. With
 /// `walls` (the closing form ClosingItems::WallList), `walls.list.count` more items evaluate the
 /// wall list's entries, beside the particles and independent of them (they read positions,
-/// velocities and wall histories, which the bond and contact items do not write).
+/// velocities and wall histories, which the bond and contact items do not write). With an active
+/// `guard` (launched ahead of the host's rebuild decision), no item does anything where a rebuild
+/// is due.
 template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                  const BondLaw &bondLaw, const ContactLaw &law, double dt,
-                                 const ListedWallForces<Law> &walls = {}) {
+                                 const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {}) {
   const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
   Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned + entries),
-                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls});
+                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard});
 }
 
 } // namespace icedem

@@ -188,9 +188,9 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     for (int step = 0; step < 2; ++step) {
       Kokkos::deep_copy(ps.x, step == 0 ? x : flipped);
       Kokkos::parallel_for("icedem::test_every_slot", RangePolicy(0, n), EverySlot<Law>{ps, bs, plain, law, dt, f, t});
-      Kokkos::parallel_for(
-          "icedem::test_contacts", RangePolicy(0, n),
-          ParticleForces<Law, false, kScreened>{ps, bs, loop, BondLaw{}, law, dt, ListedWallForces<Law>{}});
+      Kokkos::parallel_for("icedem::test_contacts", RangePolicy(0, n),
+                           ParticleForces<Law, false, kScreened>{ps, bs, loop, BondLaw{}, law, dt,
+                                                                 ListedWallForces<Law>{}, RebuildGuard{}});
       Kokkos::fence();
       auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
       auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);

@@ -20,13 +20,16 @@ using namespace icedem;
 
 namespace {
 
-Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto) {
+Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto, bool forcesAhead = kDeviceMemory,
+                       double skinScale = 1.0) {
   const CaseConfig c = loadCase(test::sourceDir() + "/cases/plate_impact.toml",
                                 {"plate.length=0.5", "plate.width=0.5", "sphere.0.position=[0.25, 0.25, 0.075]"});
   const Scene s = buildScene(c);
   SimParams p = buildParams(c, s);
   p.sortInterval = sortInterval;
   p.kernelItems = items;
+  p.forcesAhead = forcesAhead;
+  p.skin *= skinScale;
   return Simulation(p, s);
 }
 
@@ -182,6 +185,66 @@ TEST(Determinism, DriftedStateIsNotRead) {
   EXPECT_TRUE(bitEqual(ha.v, hb.v));
   EXPECT_EQ(a.diagnostics(0, a.particleCount()).kineticTranslation,
             b.diagnostics(0, b.particleCount()).kineticTranslation);
+}
+
+// The next step's bonds and contacts launched behind the closing kernel, before the host has read
+// the step's sums: the impact, with a tenth of the usual skin (a contact-list rebuild whenever a
+// particle has moved half of it, a sort with every tenth), ends as stepping without it does, bit
+// for bit.
+// Every rebuild but the first comes after a kernel launched ahead that had to do nothing (its
+// guard read the rebuild due from the closing sums): had it done its work, the bond and contact
+// histories would have been advanced twice.
+TEST(Determinism, ForcesAheadChangeNothing) {
+  Simulation a = defaultCase(10, KernelItems::Fused, true, 0.1), b = defaultCase(10, KernelItems::Fused, false, 0.1);
+  const long long rebuildsBefore = a.contactRebuilds();
+  for (int k = 0; k < 1500; ++k) {
+    a.step(true, true);
+    b.step(true, true);
+  }
+  EXPECT_TRUE(a.forcesAhead());
+  EXPECT_FALSE(b.forcesAhead()) << "SimParams::forcesAhead off: nothing is launched ahead";
+  EXPECT_GT(a.contactRebuilds() - rebuildsBefore, 20);
+  // Until the next step the bonds are the next step's: reading or rebuilding them throws.
+  EXPECT_THROW(a.intactBonds(), std::logic_error);
+  EXPECT_THROW(a.rebuildContacts(false), std::logic_error);
+  a.step(false);
+  b.step(false);
+  EXPECT_FALSE(a.forcesAhead());
+  EXPECT_EQ(a.contactRebuilds(), b.contactRebuilds());
+  EXPECT_EQ(a.intactBonds(), b.intactBonds());
+  EXPECT_LT(a.intactBonds(), a.bondCountInitial()) << "the striker has broken bonds";
+  const HostParticles ha = a.hostParticles(), hb = b.hostParticles();
+  EXPECT_TRUE(bitEqual(ha.x, hb.x));
+  EXPECT_TRUE(bitEqual(ha.v, hb.v));
+  EXPECT_TRUE(bitEqual(ha.w, hb.w));
+  EXPECT_TRUE(bitEqual(ha.f, hb.f));
+  EXPECT_TRUE(bitEqual(ha.t, hb.t));
+  EXPECT_TRUE(bitEqual(ha.intactBonds, hb.intactBonds));
+}
+
+// A run with the structure on its spring: the cone's wall forces evaluated in a kernel of their
+// own after the structure has moved (the wall list), or inside the closing kernel (the one
+// reduction), with the next step's bonds and contacts launched ahead; the load records every 1 ms
+// leave steps without it. The same state and loads as without it, bit for bit.
+TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("icedem_ahead_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string hsva = shrunkHsva() + " --set run.kernel_items=fused";
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off", out / "off"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on", out / "on"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce", out / "reduce"));
+  const auto a = readCheckpoint((out / "off" / "checkpoint.h5").string());
+  for (const char *form : {"on", "reduce"}) {
+    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
+    for (const char *name :
+         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
+      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
+    EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q")) << form;
+    EXPECT_EQ(test::readFile(out / "off" / "loads.csv"), test::readFile(out / form / "loads.csv")) << form;
+  }
+  EXPECT_GT(test::jsonNumber(test::readFile(out / "on" / "summary.json"), "Fx_step_max_N"), 1.0);
+  fs::remove_all(out);
 }
 
 // The closing kernel's forms: the wall forces are integer sums and the displacement test a

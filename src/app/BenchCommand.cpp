@@ -158,12 +158,14 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       params.kernelItems = kernelItemsNamed(o.items);
       params.closingItems = closingItemsNamed(o.closing);
       params.fusedDrift = o.drift == "fused";
+      params.forcesAhead = o.ahead == "auto" ? kDeviceMemory : o.ahead == "on";
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
-      // Every step with the next drift fused (where --drift allows it): nothing reads the state
-      // between the steps.
-      auto step = [&] {
-        sim.step(true);
+      // Every step with the next drift fused (where --drift allows it), and but for the last of
+      // a loop with the next bonds and contacts launched ahead (where --ahead allows it): nothing
+      // reads the state between the steps.
+      auto step = [&](bool last) {
+        sim.step(true, !last);
         for (auto &c : cases)
           if (c->hasStructure())
             advanceStructure(sim, c->legWalls, *c->structure, c->towing);
@@ -171,11 +173,11 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       // Warm-up: the cone reaches the ice (0.5 mm at 0.38 m/s: about 420 steps) and the first
       // sort and list rebuilds are done.
       for (int s = 0; s < o.warmup; ++s)
-        step();
+        step(s + 1 == o.warmup);
       Kokkos::fence();
       const auto t0 = std::chrono::steady_clock::now();
       for (int s = 0; s < o.steps; ++s)
-        step();
+        step(s + 1 == o.steps);
       Kokkos::fence();
       const double seconds = comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       const long long used = Simulation::deviceBytesInUse();
@@ -199,7 +201,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const int timed = std::max(10, o.steps / 5);
       sim.timers().enabled = true;
       for (int s = 0; s < timed; ++s)
-        step();
+        step(s + 1 == timed);
       std::ostringstream kernels;
       bool first = true;
       for (const auto &[label, secs] : sim.timers().seconds()) {

@@ -30,6 +30,7 @@ struct BenchOptions {
   std::string items = "auto";   ///< work items of the bond and contact kernels: auto, particle, slot, fused
   std::string closing = "auto"; ///< passes of the closing kernel: auto, reduce, split
   std::string drift = "fused";  ///< the drift: fused into the closing kernel, or separate
+  std::string ahead = "auto";   ///< the next step's bonds and contacts launched early: auto, on, off
   std::string outDir = "runs/bench";
   std::string label;             ///< free text for the CSV (machine, card, date)
   std::vector<std::string> sets; ///< key=value overrides of the case

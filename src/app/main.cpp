@@ -66,6 +66,12 @@ int main(int argc, char **argv) {
                    "identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fused", "separate"}));
+  benchCmd
+      ->add_option("--ahead", bench.ahead,
+                   "the next step's bond and contact kernel launched before the host has read a step's loads: auto "
+                   "(on with a GPU backend), on or off (results identical)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

@@ -115,6 +115,11 @@ void describeRun(RunConfig &r, Table &t) {
         "where the first half kick and the drift of a step are done: in the previous step's closing kernel, "
         "whenever nothing reads the state between the two steps, or in a kernel of their own every step (either "
         "gives the same result bit for bit)");
+  t.str("forces_ahead", r.forcesAhead, {"auto", "on", "off"},
+        "whether a step after which nothing reads the state launches the next step's bond and contact kernel "
+        "before the host has read the step's loads, so that the device works while the host moves the structure: "
+        "the engine's choice (on with a GPU backend, off with a CPU one), on or off (every choice gives the same "
+        "result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "

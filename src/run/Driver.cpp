@@ -89,9 +89,9 @@ bool stateReadAfter(const CaseList &cases, long long step, long long runSteps) {
 
 /// The engine's step; an unstable integration fails every running case (on several ranks it
 /// ends every rank at once, since it was found on this rank's particles alone).
-bool stepEngine(Simulation &sim, CaseList &cases, double dt, const Comm &comm, bool driftAhead) {
+bool stepEngine(Simulation &sim, CaseList &cases, double dt, const Comm &comm, bool driftAhead, bool forcesAhead) {
   try {
-    sim.step(driftAhead);
+    sim.step(driftAhead, forcesAhead);
     return true;
   } catch (const UnstableRun &e) {
     if (comm.distributed()) {
@@ -149,7 +149,9 @@ StepLoopOutcome stepCases(Simulation &sim, CaseList &cases, const SimParams &par
       throw std::runtime_error("ICEDEM_TEST_FAULT: a fault injected before step " + std::to_string(sim.steps()) +
                                " on rank " + std::to_string(comm.rank()));
     const bool driftAhead = control[0] == 0.0 && control[1] == 0.0 && !stateReadAfter(cases, sim.steps() + 1, runSteps);
-    if (!stepEngine(sim, cases, params.dt, comm, driftAhead)) {
+    // The next step's bonds may be launched ahead unless the progress line counts them after this one.
+    const bool forcesAhead = driftAhead && control[2] == 0.0;
+    if (!stepEngine(sim, cases, params.dt, comm, driftAhead, forcesAhead)) {
       out.stop = true;
       break;
     }

@@ -77,6 +77,10 @@ struct SimParams {
   KernelItems kernelItems = KernelItems::Auto;    ///< work items of the bond and contact kernels (no effect on results)
   ClosingItems closingItems = ClosingItems::Auto; ///< passes of the closing kernel (no effect on results)
   bool fusedDrift = true; ///< steps that allow it do the next drift in the closing kernel (no effect on results)
+  /// Steps that allow it launch the next step's bond and contact kernel before the host has read
+  /// their loads (no effect on results); the engine's choice: on a GPU backend, where it hides the
+  /// host's work between two steps, not on a host backend, where it gains nothing.
+  bool forcesAhead = kDeviceMemory;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

@@ -93,6 +93,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   }
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
+  closingSums_ = Kokkos::View<long long *, SumsSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
 
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
@@ -152,6 +153,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
 }
 
 void Simulation::rebuildContacts(bool sort) {
+  requireNoForcesAhead("rebuildContacts");
   const int n = particles_.n;
   // Bounding box of the particles.
   double lo[3], hi[3];
@@ -236,7 +238,7 @@ void Simulation::rebuildContacts(bool sort) {
   ++rebuilds_;
 }
 
-void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
+void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool forcesAhead) {
   const double dt = params_.dt;
   const KernelItems items = kernelItems();
   for (int k = 0; k < nWalls_; ++k)
@@ -277,7 +279,13 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
     using Law = decltype(law);
     const ListedWallForces<Law> wallItems =
         listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
-    if (items == KernelItems::Fused) {
+    if (forcesAhead_) {
+      // The bonds and contacts were launched with the last step's closing kernel: the walls alone,
+      // now that the structure has moved (the same functor as the fused kernel's wall items).
+      if (listed)
+        timers_.time("icedem::walls",
+                     [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
+    } else if (items == KernelItems::Fused) {
       // The wall list's entries ride along as extra items of the fused kernel.
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
@@ -292,14 +300,33 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead) {
                      [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
     }
   });
-  long long packed[3 * kMaxWalls + 1];
+  forcesAhead_ = false;
+  long long *const sums = closingSums_.data();
   if (form == ClosingItems::WallList)
-    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, packed); });
+    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, sums); });
   else
     timers_.time("icedem::walls_water_kick", [&] {
       withContactLaw(params_.contactModel,
-                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, packed); });
+                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, sums); });
     });
+  closed_.record();
+  // The next step's bonds and contacts behind the closing kernel, on the positions its drift
+  // gives; they do nothing where its sums find a rebuild due (the test of step()). The walls wait
+  // for the structure's motion.
+  if (forcesAhead && s.drift && params_.forcesAhead && items == KernelItems::Fused && !distributed() &&
+      !timers_.enabled) {
+    const double half = 0.5 * params_.skin;
+    const RebuildGuard guard{sums + 3 * nWalls_, half * half};
+    withContactLaw(params_.contactModel, [&](auto law) {
+      computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
+                                  ListedWallForces<decltype(law)>{}, guard);
+    });
+    forcesAhead_ = true;
+  }
+  closed_.wait();
+  long long packed[3 * kMaxWalls + 1];
+  for (int c = 0; c <= 3 * nWalls_; ++c)
+    packed[c] = sums[c];
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
   for (int c = 0; c < 3 * nWalls_; ++c)
@@ -318,6 +345,13 @@ void Simulation::setWallMotion(int k, const Vec3 &offset, const Vec3 &velocity) 
   motion_.velocity[k] = velocity;
 }
 
+void Simulation::requireNoForcesAhead(const char *what) const {
+  if (forcesAhead_)
+    throw std::logic_error(std::string(what) +
+                           ": the next step's bonds and contacts have been launched (a step taken with forcesAhead); "
+                           "take a step without it first");
+}
+
 void Simulation::requireSettled(const char *what) const {
   if (drifted_)
     throw std::logic_error(std::string(what) +
@@ -325,7 +359,7 @@ void Simulation::requireSettled(const char *what) const {
                            "without it first");
 }
 
-void Simulation::step(bool driftAhead) {
+void Simulation::step(bool driftAhead, bool forcesAhead) {
   const double dt = params_.dt;
   if (!drifted_)
     timers_.time("icedem::integrate_drift",
@@ -335,6 +369,7 @@ void Simulation::step(bool driftAhead) {
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
   if (nextDisplacement2_ > half * half) {
+    forcesAhead_ = false; // the kernel launched ahead found the rebuild due and did nothing
     if (distributed())
       timers_.time("icedem::halo_migrate", [&] { migrate(); });
     rebuildContacts(sortDue);
@@ -342,7 +377,7 @@ void Simulation::step(bool driftAhead) {
     timers_.time("icedem::halo_ghosts", [&] { updateGhosts(); });
   }
   const bool ahead = driftAhead && params_.fusedDrift;
-  computeForces(time_ + dt, true, ahead);
+  computeForces(time_ + dt, true, ahead, forcesAhead);
   drifted_ = ahead;
   time_ += dt;
   ++steps_;
@@ -418,6 +453,7 @@ void checkStateEntries(const CheckpointData &in, const std::string &p, long long
 
 void Simulation::loadState(const CheckpointData &in, const std::string &prefix) {
   drifted_ = false; // a checkpoint is taken between whole steps
+  forcesAhead_ = false;
   const std::string p = prefix + "/";
   const auto &sizes = in.i(p + "sizes");
   if (sizes.size() != 4 || sizes[0] != nGlobal_ || sizes[3] != nWalls_)

@@ -6,6 +6,7 @@
 #include "../../kernels/Halo.hpp"
 #include "../io/Checkpoint.hpp"
 #include "../parallel/Comm.hpp"
+#include "QueueMark.hpp"
 #include "Scene.hpp"
 
 #include <map>
@@ -71,15 +72,28 @@ public:
   /// holds the next step's positions and half-step velocities (drifted()), and nothing that reads
   /// positions or velocities may be called: diagnostics, snapshots, checkpoints and freezing
   /// throw. The wall forces, the time and the bonds are those of the step's end either way.
-  void step(bool driftAhead = false);
-  /// `steps` steps, all but the last with the next drift fused.
+  ///
+  /// With `forcesAhead` too (and SimParams::forcesAhead, on one rank, the fused bond and contact
+  /// kernel, no kernel timers), the next step's bond and contact kernel is launched behind the
+  /// closing kernel, before the host waits for the step's loads: the device works on the next
+  /// step while the host reads the loads and moves the structure (setWallMotion), and the next
+  /// step launches only the wall and closing kernels. Where the closing kernel finds a rebuild
+  /// due, that kernel does nothing, and the next step rebuilds and launches it again. The same
+  /// values bit for bit. Until the next step the bonds and contact histories are the next step's
+  /// as well, and nothing but wallForces(), time(), steps() and setWallMotion() may be called
+  /// (forcesAhead() says so; intactBonds() and rebuildContacts() throw).
+  void step(bool driftAhead = false, bool forcesAhead = false);
+  /// `steps` steps, all but the last with the next drift fused and the next forces launched ahead.
   void advance(long long steps) {
     for (long long k = 0; k < steps; ++k)
-      step(k + 1 < steps);
+      step(k + 1 < steps, k + 1 < steps);
   }
   /// True between a step taken with driftAhead and the next step: the positions and velocities
   /// are the next step's, after its drift.
   bool drifted() const { return drifted_; }
+  /// True between a step taken with forcesAhead that launched the next step's bond and contact
+  /// kernel and the next step.
+  bool forcesAhead() const { return forcesAhead_; }
 
   double time() const { return time_; }
   long long steps() const { return steps_; }
@@ -93,9 +107,13 @@ public:
   /// Decomposition checks done (ICEDEM_CHECK_HALO=1): after rebuilds, after ghost updates.
   std::pair<long long, long long> haloChecks() const { return {haloRebuildChecks_, haloUpdateChecks_}; }
   long long bondCountInitial() const { return bondsInitial_; }
-  long long intactBonds() const { return comm_->sum(countIntactBondRows(particles_, bonds_)) / 2; }
+  long long intactBonds() const {
+    requireNoForcesAhead("intactBonds");
+    return comm_->sum(countIntactBondRows(particles_, bonds_)) / 2;
+  }
   /// Intact bonds of the particles with id in [idBegin, idEnd) (bonds that leave the range count half).
   long long intactBonds(int idBegin, int idEnd) const {
+    requireNoForcesAhead("intactBonds");
     return comm_->sum(countIntactBondRows(particles_, bonds_, idBegin, idEnd)) / 2;
   }
   const SimParams &params() const { return params_; }
@@ -172,10 +190,13 @@ public:
   const BondState &bonds() const { return bonds_; }
 
 private:
-  /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick).
-  void computeForces(double atTime, bool kick, bool driftAhead = false);
+  /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick);
+  /// with `forcesAhead` (see step()) the next step's bonds and contacts behind it.
+  void computeForces(double atTime, bool kick, bool driftAhead = false, bool forcesAhead = false);
   /// Throws std::logic_error naming `what` when the state is drifted().
   void requireSettled(const char *what) const;
+  /// Throws std::logic_error naming `what` when the next step's bonds have been launched.
+  void requireNoForcesAhead(const char *what) const;
 
   // MPI domain decomposition (src/sim/Distributed.cpp): slabs along one axis, a ghost layer
   // one contact range plus skin deep, migration at every contact-list rebuild.
@@ -223,7 +244,11 @@ private:
   SimParams params_;
   KernelItems items_ = KernelItems::Particle;
   ClosingItems closing_ = ClosingItems::Reduce;
-  bool drifted_ = false;           ///< the closing kernel of the last step has done this step's drift
+  bool drifted_ = false;     ///< the closing kernel of the last step has done this step's drift
+  bool forcesAhead_ = false; ///< this step's bond and contact kernel was launched by the last step
+  /// The closing kernel's sums (3 a wall + 1), written by the device into host-readable memory.
+  Kokkos::View<long long *, SumsSpace> closingSums_;
+  QueueMark closed_;               ///< the queue after the last closing kernel
   WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
   bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
   Vec3 wallListOffset_[kMaxWalls]; ///< the walls' offsets when the list was built
