@@ -44,6 +44,18 @@ template <class T> bool bitEqual(const std::vector<T> &a, const std::vector<T> &
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
+/// Expects the runs written to folders `a` and `b` to end the same bit for bit: the engine's state,
+/// the structure of the first case and the load records.
+void expectSameEnd(const std::filesystem::path &a, const std::filesystem::path &b, const std::string &what) {
+  const auto ca = readCheckpoint((a / "checkpoint.h5").string());
+  const auto cb = readCheckpoint((b / "checkpoint.h5").string());
+  for (const char *name :
+       {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
+    EXPECT_TRUE(bitEqual(ca.d(name), cb.d(name))) << what << ": " << name;
+  EXPECT_EQ(ca.d("case0/structure_q"), cb.d("case0/structure_q")) << what;
+  EXPECT_EQ(test::readFile(a / "loads.csv"), test::readFile(b / "loads.csv")) << what;
+}
+
 } // namespace
 
 TEST(Determinism, SameCaseTwiceIsBitIdentical) {
@@ -234,15 +246,8 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off", out / "off"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on", out / "on"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce", out / "reduce"));
-  const auto a = readCheckpoint((out / "off" / "checkpoint.h5").string());
-  for (const char *form : {"on", "reduce"}) {
-    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
-    for (const char *name :
-         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
-      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
-    EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q")) << form;
-    EXPECT_EQ(test::readFile(out / "off" / "loads.csv"), test::readFile(out / form / "loads.csv")) << form;
-  }
+  for (const char *form : {"on", "reduce"})
+    expectSameEnd(out / "off", out / form, form);
   EXPECT_GT(test::jsonNumber(test::readFile(out / "on" / "summary.json"), "Fx_step_max_N"), 1.0);
   fs::remove_all(out);
 }
@@ -261,16 +266,8 @@ TEST(Determinism, ClosingPassesChangeNothing) {
   // The wall list's entries as extra items of the fused bond and contact kernel.
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.closing_kernel=wall_list --set run.kernel_items=fused",
                              out / "wall_list_fused"));
-  const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  const std::string loads = test::readFile(out / "reduce" / "loads.csv");
-  for (const char *form : {"reduce_teams", "wall_list", "wall_list_fused"}) {
-    const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
-    for (const char *name :
-         {"engine/x", "engine/v", "engine/w", "engine/f", "engine/t", "engine/wall_history", "engine/wall_force"})
-      EXPECT_TRUE(bitEqual(a.d(name), b.d(name))) << form << ": " << name;
-    EXPECT_EQ(a.d("case0/structure_q"), b.d("case0/structure_q")) << form;
-    EXPECT_EQ(loads, test::readFile(out / form / "loads.csv")) << form;
-  }
+  for (const char *form : {"reduce_teams", "wall_list", "wall_list_fused"})
+    expectSameEnd(out / "reduce", out / form, form);
   // The comparison covers the cone's contacts and broken bonds.
   EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / "summary.json"), "Fx_step_max_N"), 1.0);
   EXPECT_LT(test::jsonNumber(test::readFile(out / "reduce" / "summary.json"), "bonds_intact"),
