@@ -248,42 +248,62 @@ using SumsSpace = Kokkos::CudaHostPinnedSpace;
 using SumsSpace = Kokkos::HostSpace;
 #endif
 
+/// \brief Where the closing sums go: host memory, the launch returning once the kernel has
+/// finished and its sums are copied there; or SumsSpace memory (`InPlace`), which the reduction's
+/// last block writes directly, the launch returning at once (the host reads them once it has
+/// waited for the kernel).
+enum class SumsDelivery { Copied, InPlace };
+
 /// \brief The closing reduction of per-particle kernel `k` (ClosingKernel or
-/// ListedClosingKernel, its sums 3 a wall + 1) under `label`, into `sums` (3 nWalls + 1 integers in
-/// SumsSpace memory, there once the kernel has finished): over teams with its sums a value of
-/// fixed size where `teams` is set and the walls are 1 (a single structure) or 4 (a four-leg jacket
-/// or four single structures as a batch), otherwise one RangePolicy reduction of a runtime-sized
-/// array. The same integers either way.
+/// ListedClosingKernel, its sums 3 a wall + 1) under `label`, into the 3 nWalls + 1 integers at
+/// `sums` (delivered as `delivery` says): over teams with its sums a value of fixed size where
+/// `teams` is set and the walls are 1 (a single structure) or 4 (a four-leg jacket or four single
+/// structures as a batch), otherwise one RangePolicy reduction of a runtime-sized array. The same
+/// integers either way.
 template <class Inner>
-void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *sums) {
+void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *sums,
+                   SumsDelivery delivery) {
   using Unmanaged = Kokkos::MemoryTraits<Kokkos::Unmanaged>;
+  const bool inPlace = delivery == SumsDelivery::InPlace;
   const auto overTeams = [&](auto n) {
     constexpr int N = decltype(n)::value;
     using Kernel = TeamClosingKernel<Inner, N>;
     const ClosingTeams cut = closingTeamsFor(nOwned, kDeviceMemory);
-    const Kokkos::View<FixedClosingSums<N>, SumsSpace, Unmanaged> out(reinterpret_cast<FixedClosingSums<N> *>(sums));
-    Kokkos::parallel_reduce(label, typename Kernel::Policy(cut.league, cut.size), Kernel{k, nOwned, cut.perTeam}, out);
+    const typename Kernel::Policy policy(cut.league, cut.size);
+    if (inPlace) {
+      const Kokkos::View<FixedClosingSums<N>, SumsSpace, Unmanaged> out(reinterpret_cast<FixedClosingSums<N> *>(sums));
+      Kokkos::parallel_reduce(label, policy, Kernel{k, nOwned, cut.perTeam}, out);
+    } else {
+      FixedClosingSums<N> out;
+      Kokkos::parallel_reduce(label, policy, Kernel{k, nOwned, cut.perTeam}, out);
+      for (int c = 0; c < N; ++c)
+        sums[c] = out.v[c];
+    }
   };
   if (teams && nWalls == 1)
     overTeams(std::integral_constant<int, 4>{});
   else if (teams && nWalls == 4)
     overTeams(std::integral_constant<int, 13>{});
-  else
+  else if (inPlace)
     Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k,
                             Kokkos::View<long long *, SumsSpace, Unmanaged>(sums, 3 * nWalls + 1));
+  else
+    Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k, sums);
 }
 
-/// \brief Runs the closing kernel. `sums` (SumsSpace memory, read once the kernel has finished)
-/// receives 3 fixed-point force sums per wall (units of kForceQuantum), then the bits of the
+/// \brief Runs the closing kernel. `sums` (delivered as `delivery` says) receives 3 fixed-point
+/// force sums per wall (units of kForceQuantum), then the bits of the
 /// largest squared displacement since the last build that the next drift will give (bitsDouble
 /// turns them back). `form` is ClosingItems::Reduce or ClosingItems::ReduceTeams (the same sums as
 /// a fixed-size value reduced over teams, with one wall or four; otherwise as Reduce): the same
 /// integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-               const ClosingSettings &settings, ClosingItems form, long long *sums) {
+               const ClosingSettings &settings, ClosingItems form, long long *sums,
+               SumsDelivery delivery = SumsDelivery::Copied) {
   const ClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings};
-  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, sums);
+  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, sums,
+                delivery);
 }
 
 /// \brief The closing kernel after the listed wall forces (ClosingItems::WallList,
@@ -291,9 +311,9 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
 /// reactions; the same integers in `sums` as closeStep. On a GPU the team reduction where the
 /// walls are 1 or 4.
 inline void closeStepListed(const ParticleState &ps, const ClosingSettings &settings, const WallList &list,
-                            long long *sums) {
+                            long long *sums, SumsDelivery delivery = SumsDelivery::Copied) {
   const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list};
-  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums);
+  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
 }
 
 } // namespace icedem

@@ -301,20 +301,25 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     }
   });
   forcesAhead_ = false;
-  long long *const sums = closingSums_.data();
+  // Launching the next step's bonds and contacts behind the closing kernel, its sums go to
+  // host-readable memory in place, and the host waits for them after that launch.
+  const bool launchAhead = forcesAhead && s.drift && params_.forcesAhead && items == KernelItems::Fused &&
+                           !distributed() && !timers_.enabled;
+  long long packed[3 * kMaxWalls + 1];
+  long long *const sums = launchAhead ? closingSums_.data() : packed;
+  const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
   if (form == ClosingItems::WallList)
-    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, sums); });
+    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, sums, delivery); });
   else
     timers_.time("icedem::walls_water_kick", [&] {
       withContactLaw(params_.contactModel,
-                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, sums); });
+                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, sums, delivery); });
     });
-  closed_.record();
-  // The next step's bonds and contacts behind the closing kernel, on the positions its drift
-  // gives; they do nothing where its sums find a rebuild due (the test of step()). The walls wait
-  // for the structure's motion.
-  if (forcesAhead && s.drift && params_.forcesAhead && items == KernelItems::Fused && !distributed() &&
-      !timers_.enabled) {
+  // The next step's bonds and contacts on the positions the closing kernel's drift gives; they do
+  // nothing where its sums find a rebuild due (the test of step()). The walls wait for the
+  // structure's motion.
+  if (launchAhead) {
+    closed_.record();
     const double half = 0.5 * params_.skin;
     const RebuildGuard guard{sums + 3 * nWalls_, half * half};
     withContactLaw(params_.contactModel, [&](auto law) {
@@ -322,11 +327,10 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
                                   ListedWallForces<decltype(law)>{}, guard);
     });
     forcesAhead_ = true;
+    closed_.wait();
+    for (int c = 0; c <= 3 * nWalls_; ++c)
+      packed[c] = sums[c];
   }
-  closed_.wait();
-  long long packed[3 * kMaxWalls + 1];
-  for (int c = 0; c <= 3 * nWalls_; ++c)
-    packed[c] = sums[c];
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);
   for (int c = 0; c < 3 * nWalls_; ++c)
