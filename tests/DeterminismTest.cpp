@@ -20,7 +20,7 @@ using namespace icedem;
 
 namespace {
 
-Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto, bool forcesAhead = kDeviceMemory,
+Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto, bool forcesAhead = false,
                        double skinScale = 1.0) {
   const CaseConfig c = loadCase(test::sourceDir() + "/cases/plate_impact.toml",
                                 {"plate.length=0.5", "plate.width=0.5", "sphere.0.position=[0.25, 0.25, 0.075]"});

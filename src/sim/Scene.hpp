@@ -78,9 +78,9 @@ struct SimParams {
   ClosingItems closingItems = ClosingItems::Auto; ///< passes of the closing kernel (no effect on results)
   bool fusedDrift = true; ///< steps that allow it do the next drift in the closing kernel (no effect on results)
   /// Steps that allow it launch the next step's bond and contact kernel before the host has read
-  /// their loads (no effect on results); the engine's choice: on a GPU backend, where it hides the
-  /// host's work between two steps, not on a host backend, where it gains nothing.
-  bool forcesAhead = kDeviceMemory;
+  /// their loads (no effect on results). Off by default: on a host backend it gains nothing
+  /// (measured), and its gain on a GPU has not been measured (docs/performance.md).
+  bool forcesAhead = false;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:
