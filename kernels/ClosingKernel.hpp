@@ -292,11 +292,10 @@ void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bo
 }
 
 /// \brief Runs the closing kernel. `sums` (delivered as `delivery` says) receives 3 fixed-point
-/// force sums per wall (units of kForceQuantum), then the bits of the
-/// largest squared displacement since the last build that the next drift will give (bitsDouble
-/// turns them back). `form` is ClosingItems::Reduce or ClosingItems::ReduceTeams (the same sums as
-/// a fixed-size value reduced over teams, with one wall or four; otherwise as Reduce): the same
-/// integers either way.
+/// force sums per wall (units of kForceQuantum), then the bits of the largest squared displacement
+/// since the last build that the next drift will give (bitsDouble turns them back). `form` is
+/// ClosingItems::Reduce or ClosingItems::ReduceTeams (the same sums as a fixed-size value reduced
+/// over teams, with one wall or four; otherwise as Reduce): the same integers either way.
 template <class Law>
 void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                const ClosingSettings &settings, ClosingItems form, long long *sums,
