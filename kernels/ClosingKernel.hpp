@@ -195,6 +195,38 @@ struct ListedClosingKernel {
   }
 };
 
+/// \brief The closing kernel of the wall list with the listed wall contacts in it
+/// ("icedem::listed_walls_water_kick"), for a step whose bond and contact kernel ran before the
+/// structure had moved (Simulation::step, forcesAhead): a listed particle's walls as
+/// ListedWallForces evaluates them (listedWallContacts), then water and kick; the same sums and
+/// bits as that kernel followed by ListedClosingKernel.
+template <class Law> struct ListedWallsClosingKernel {
+  using value_type = long long[];
+  unsigned value_count; ///< 3 per wall + 1
+  ParticleState ps;
+  ContactState cs;
+  WallView walls;
+  ClosingSettings s;
+  WallList list;
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    closingSumsJoin(dst, src, value_count);
+  }
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
+    particle(i, ReduceSink{out, value_count - 1});
+  }
+  KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
+    closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
+      const int e = list.slot(i);
+      if (e < 0)
+        return;
+      listedWallContacts<Law>(ps, cs, walls, s, list.mask(e), i, x, v, w, fw, tw,
+                              [&](int k, const long long *q) { sink.wall(k, q[0], q[1], q[2]); });
+    });
+  }
+};
+
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall
 /// + 1), for ClosingItems::ReduceTeams.
 template <int N> struct FixedClosingSums { long long v[N]; };
@@ -303,6 +335,18 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
   const ClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings};
   reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, sums,
                 delivery);
+}
+
+/// \brief The closing kernel of the wall list with the listed wall contacts in it
+/// ("icedem::listed_walls_water_kick"): the same integers in `sums` (delivered as `delivery` says)
+/// as closeStepListed after the listed wall forces. On a GPU the team reduction where the walls
+/// are 1 or 4.
+template <class Law>
+void closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                          const ClosingSettings &settings, const WallList &list, long long *sums,
+                          SumsDelivery delivery = SumsDelivery::Copied) {
+  const ListedWallsClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings, list};
+  reduceClosing("icedem::listed_walls_water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
 }
 
 /// \brief The closing kernel after the listed wall forces (ClosingItems::WallList,

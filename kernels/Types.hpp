@@ -107,6 +107,11 @@ inline ClosingItems closingItemsNamed(const std::string &name) {
                                   : ClosingItems::Auto;
 }
 
+/// \brief Whether the next step's bonds and contacts are launched ahead (SimParams::forcesAhead),
+/// by the name run.forces_ahead and `icedem bench --ahead` give: "on", "off", or "auto", the
+/// engine's choice, on a GPU and not on a host backend (measured; docs/performance.md).
+inline bool forcesAheadNamed(const std::string &name) { return name == "on" || (name == "auto" && kDeviceMemory); }
+
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;
 

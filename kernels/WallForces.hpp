@@ -139,6 +139,36 @@ inline void buildWallList(const ParticleState &ps, const ContactState &cs, const
   }
 }
 
+/// \brief The contacts of listed particle i (at x, moving at v and w) with the walls of its entry's
+/// `mask`, in wall order: each touching wall's force and torque added to fw and tw, and
+/// `reaction(k, q)` called for every wall k with its fixed-point reaction q (zero where the wall
+/// is not touched); the history of a wall within reach but apart is zeroed.
+template <class Law, class Reaction>
+KOKKOS_FORCEINLINE_FUNCTION void listedWallContacts(const ParticleState &ps, const ContactState &cs,
+                                                    const WallView &walls, const ClosingSettings &s, unsigned mask,
+                                                    int i, const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw,
+                                                    Vec3 &tw, const Reaction &reaction) {
+  const double r = ps.radius(i);
+  for (int k = 0; k < s.nWalls; ++k) {
+    long long q[3] = {0, 0, 0};
+    if ((mask >> k) & 1u) {
+      const Wall &wall = walls(k);
+      const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
+      if (c.overlap <= 0.0) {
+        store3(cs.wallHistory, i, k, Vec3{});
+      } else {
+        const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
+        fw += cf.forceOnA;
+        tw += cf.torqueOnA;
+        q[0] = -quantizeForce(cf.forceOnA.x);
+        q[1] = -quantizeForce(cf.forceOnA.y);
+        q[2] = -quantizeForce(cf.forceOnA.z);
+      }
+    }
+    reaction(k, q);
+  }
+}
+
 /// \brief The walls' forces on the listed particles: each entry's force and torque summed over its
 /// walls in wall order (as the one-pass closing kernel sums them), and its reaction on every wall
 /// in fixed point, for the closing kernel that follows to add up. It reads positions, velocities
@@ -155,26 +185,10 @@ template <class Law> struct ListedWallForces {
     Vec3 fw, tw;
     const unsigned mask = ps.flags(i) != kFrozen ? list.mask(e) : 0u;
     const Vec3 x = load3(ps.x, i), v = load3(ps.v, i), w = load3(ps.w, i);
-    const double r = ps.radius(i);
-    for (int k = 0; k < s.nWalls; ++k) {
-      long long q[3] = {0, 0, 0};
-      if ((mask >> k) & 1u) {
-        const Wall &wall = walls(k);
-        const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
-        if (c.overlap <= 0.0) {
-          store3(cs.wallHistory, i, k, Vec3{});
-        } else {
-          const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
-          fw += cf.forceOnA;
-          tw += cf.torqueOnA;
-          q[0] = -quantizeForce(cf.forceOnA.x);
-          q[1] = -quantizeForce(cf.forceOnA.y);
-          q[2] = -quantizeForce(cf.forceOnA.z);
-        }
-      }
+    listedWallContacts<Law>(ps, cs, walls, s, mask, i, x, v, w, fw, tw, [&](int k, const long long *q) {
       for (int c = 0; c < 3; ++c)
         list.reaction(e, 3 * k + c) = q[c];
-    }
+    });
     store3(list.force, e, fw);
     store3(list.torque, e, tw);
   }

@@ -234,6 +234,63 @@ TEST(Determinism, ForcesAheadChangeNothing) {
   EXPECT_TRUE(bitEqual(ha.intactBonds, hb.intactBonds));
 }
 
+// The cone towed into a small sheet at constant velocity, stepped with the next step's bonds and
+// contacts launched ahead: the listed wall contacts evaluated in the closing kernel (below
+// SimParams::wallsInClosingBelow) or in a kernel of their own (the threshold at 0) give the state
+// and wall forces of stepping without launching ahead, bit for bit, with a fifth of the skin
+// (contact-list rebuilds after kernels launched ahead that had to do nothing).
+TEST(Determinism, ListedWallsInTheClosingKernelChangeNothing) {
+  // The cone just clear of the sheet: it meets the ice within the first steps.
+  const CaseConfig c =
+      loadCase(test::sourceDir() + "/cases/hsva/cone_v380.toml",
+               {"plate.length=0.6", "plate.width=0.8", "structure.position=[0.9,0.4,0.0]", "run.kernel_items=fused"});
+  const Scene scene = buildScene(c);
+  const auto engine = [&](bool ahead, int wallsInClosingBelow) {
+    SimParams p = buildParams(c, scene);
+    p.forcesAhead = ahead;
+    p.wallsInClosingBelow = wallsInClosingBelow;
+    p.skin *= 0.2;
+    return Simulation(p, scene);
+  };
+  Simulation inClosing = engine(true, 150000), apart = engine(true, 0), plain = engine(false, 0);
+  ASSERT_LT(inClosing.ownedCount(), 150000);
+  ASSERT_EQ(resolveClosingItems(inClosing.closingItems()), ClosingItems::WallList);
+  int cone = -1;
+  for (size_t k = 0; k < scene.walls.size(); ++k)
+    if (scene.role(k) == WallRole::Structure)
+      cone = int(k);
+  ASSERT_GE(cone, 0);
+  const Vec3 towing{-0.38, 0.0, 0.0};
+  const long long rebuildsBefore = plain.contactRebuilds();
+  double peak = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    for (Simulation *sim : {&inClosing, &apart, &plain}) {
+      sim->step(true, true);
+      sim->setWallMotion(cone, sim->time() * towing, towing); // a rigid structure, towed
+    }
+    ASSERT_TRUE(bitEqual(inClosing.wallForces(), plain.wallForces())) << "step " << k;
+    ASSERT_TRUE(bitEqual(apart.wallForces(), plain.wallForces())) << "step " << k;
+    peak = std::max(peak, std::abs(plain.wallForces()[3 * cone]));
+  }
+  EXPECT_TRUE(inClosing.forcesAhead());
+  EXPECT_TRUE(apart.forcesAhead());
+  EXPECT_GT(peak, 1.0) << "the cone loads the ice";
+  EXPECT_GT(plain.contactRebuilds() - rebuildsBefore, 3);
+  for (Simulation *sim : {&inClosing, &apart, &plain})
+    sim->step(false);
+  const HostParticles h = plain.hostParticles();
+  for (Simulation *sim : {&inClosing, &apart}) {
+    EXPECT_EQ(sim->contactRebuilds(), plain.contactRebuilds());
+    EXPECT_EQ(sim->intactBonds(), plain.intactBonds());
+    const HostParticles o = sim->hostParticles();
+    EXPECT_TRUE(bitEqual(o.x, h.x));
+    EXPECT_TRUE(bitEqual(o.v, h.v));
+    EXPECT_TRUE(bitEqual(o.w, h.w));
+    EXPECT_TRUE(bitEqual(o.f, h.f));
+    EXPECT_TRUE(bitEqual(o.t, h.t));
+  }
+}
+
 // A run with the structure on its spring: the cone's wall forces evaluated in a kernel of their
 // own after the structure has moved (the wall list), or inside the closing kernel (the one
 // reduction), with the next step's bonds and contacts launched ahead; the load records every 1 ms

@@ -158,7 +158,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       params.kernelItems = kernelItemsNamed(o.items);
       params.closingItems = closingItemsNamed(o.closing);
       params.fusedDrift = o.drift == "fused";
-      params.forcesAhead = o.ahead == "on"; // "auto": the engine's choice, off (SimParams::forcesAhead)
+      params.forcesAhead = forcesAheadNamed(o.ahead);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
       // Every step with the next drift fused (where --drift allows it), and but for the last of

@@ -69,7 +69,7 @@ int main(int argc, char **argv) {
   benchCmd
       ->add_option("--ahead", bench.ahead,
                    "the next step's bond and contact kernel launched before the host has read a step's loads: auto "
-                   "(the engine's choice: off), on or off (results identical)")
+                   "(the engine's choice: on with a GPU, off on a host backend), on or off (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");

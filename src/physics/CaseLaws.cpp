@@ -63,7 +63,7 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.kernelItems = kernelItemsNamed(c.run.kernelItems);
   p.closingItems = closingItemsNamed(c.run.closingKernel);
   p.fusedDrift = c.run.driftKernel == "fused";
-  p.forcesAhead = c.run.forcesAhead == "on"; // "auto": the engine's choice, off (SimParams::forcesAhead)
+  p.forcesAhead = forcesAheadNamed(c.run.forcesAhead);
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

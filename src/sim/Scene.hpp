@@ -78,9 +78,15 @@ struct SimParams {
   ClosingItems closingItems = ClosingItems::Auto; ///< passes of the closing kernel (no effect on results)
   bool fusedDrift = true; ///< steps that allow it do the next drift in the closing kernel (no effect on results)
   /// Steps that allow it launch the next step's bond and contact kernel before the host has read
-  /// their loads (no effect on results). Off by default: on a host backend it gains nothing
-  /// (measured), and its gain on a GPU has not been measured (docs/performance.md).
-  bool forcesAhead = false;
+  /// their loads (no effect on results). On by default on a GPU, where it gains (measured); off on
+  /// a host backend, where it gains nothing (measured; docs/performance.md).
+  bool forcesAhead = kDeviceMemory;
+  /// With forcesAhead, a step whose bonds and contacts were launched ahead evaluates the listed
+  /// wall contacts in its closing kernel below this many owned particles (one kernel fewer on the
+  /// step's critical path) and in a kernel of their own from it on (a leaner closing kernel). The
+  /// crossover measured on a GPU lies between 1e5 and 2e5 particles (docs/performance.md). No
+  /// effect on results.
+  int wallsInClosingBelow = 150000;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

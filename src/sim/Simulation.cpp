@@ -275,14 +275,16 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
         wallListStale_ = false;
       });
   }
+  const bool wallsInClosing = forcesAhead_ && listed && particles_.nOwned < params_.wallsInClosingBelow;
   withContactLaw(params_.contactModel, [&](auto law) {
     using Law = decltype(law);
     const ListedWallForces<Law> wallItems =
         listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
     if (forcesAhead_) {
       // The bonds and contacts were launched with the last step's closing kernel: the walls alone,
-      // now that the structure has moved (the same functor as the fused kernel's wall items).
-      if (listed)
+      // now that the structure has moved (the same functor as the fused kernel's wall items), or,
+      // below SimParams::wallsInClosingBelow, in the closing kernel.
+      if (listed && !wallsInClosing)
         timers_.time("icedem::walls",
                      [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
     } else if (items == KernelItems::Fused) {
@@ -308,7 +310,13 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   long long packed[3 * kMaxWalls + 1];
   long long *const sums = launchAhead ? closingSums_.data() : packed;
   const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
-  if (form == ClosingItems::WallList)
+  if (wallsInClosing)
+    timers_.time("icedem::listed_walls_water_kick", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) {
+        closeStepListedWalls(law, particles_, contacts_, walls_, s, wallList_, sums, delivery);
+      });
+    });
+  else if (form == ClosingItems::WallList)
     timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, sums, delivery); });
   else
     timers_.time("icedem::walls_water_kick", [&] {
