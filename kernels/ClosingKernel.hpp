@@ -48,6 +48,13 @@ KOKKOS_INLINE_FUNCTION void closingSumsJoin(ICEDEM_JOIN_QUALIFIER long long *dst
     dst[last] = src[last];
 }
 
+/// \brief The closing reduction's end (its functor's `final`, run once on the reduced sums): the
+/// largest squared displacement's bits copied to ClosingSettings::displacementCopy where set.
+KOKKOS_INLINE_FUNCTION void closingSumsFinal(const ClosingSettings &s, const long long *v, unsigned count) {
+  if (s.displacementCopy != nullptr)
+    *s.displacementCopy = v[count - 1];
+}
+
 /// \brief Where a particle's share of the closing kernel's sums goes: into the reduction's
 /// running value. Each wall it touches adds its reaction once; the displacement is a maximum.
 struct ReduceSink {
@@ -139,6 +146,7 @@ template <class Law> struct ClosingKernel {
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
     closingSumsJoin(dst, src, value_count);
   }
+  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
   KOKKOS_INLINE_FUNCTION static long long quantize(double f) { return quantizeForce(f); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
@@ -179,6 +187,7 @@ struct ListedClosingKernel {
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
     closingSumsJoin(dst, src, value_count);
   }
+  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
   }
@@ -213,6 +222,7 @@ template <class Law> struct ListedWallsClosingKernel {
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
     closingSumsJoin(dst, src, value_count);
   }
+  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
   KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
     particle(i, ReduceSink{out, value_count - 1});
   }
@@ -248,6 +258,7 @@ template <class Inner, int N> struct TeamClosingKernel {
                                    const ICEDEM_JOIN_QUALIFIER value_type &src) const {
     closingSumsJoin(dst.v, src.v, N);
   }
+  KOKKOS_INLINE_FUNCTION void final(value_type &sums) const { closingSumsFinal(k.s, sums.v, N); }
   KOKKOS_INLINE_FUNCTION void operator()(const typename Policy::member_type &team, value_type &sums) const {
     const int b = team.league_rank() * perTeam, e = b + perTeam < n ? b + perTeam : n;
     for (int i = b + team.team_rank(); i < e; i += team.team_size())

@@ -117,8 +117,10 @@ constexpr bool kScreenCandidates = !Kokkos::SpaceAccessibility<Kokkos::HostSpace
 /// and the host rebuilds the list and launches it again. The test is the host's own, on the same
 /// bits. Without `displacement2` the kernel always runs.
 struct RebuildGuard {
-  const long long *displacement2 = nullptr; ///< the closing sums' largest squared displacement (its bits)
-  double limit = 0.0;                       ///< the square of half the skin
+  /// the closing sums' largest squared displacement (its bits), as the closing kernel copied it
+  /// into device memory (ClosingSettings::displacementCopy)
+  const long long *displacement2 = nullptr;
+  double limit = 0.0; ///< the square of half the skin
   KOKKOS_INLINE_FUNCTION bool due() const { return displacement2 != nullptr && bitsDouble(*displacement2) > limit; }
 };
 

@@ -39,6 +39,10 @@ struct ClosingSettings {
   /// the state is left at the next step's positions and half-step velocities, and that step skips
   /// its drift kernel.
   bool drift = false;
+  /// Where set (device memory), the closing reduction's last block also writes the largest squared
+  /// displacement's bits there: the copy a kernel launched ahead tests (RebuildGuard), read from
+  /// the device's own memory rather than across the bus from the host-readable sums.
+  long long *displacementCopy = nullptr;
 };
 
 /// \brief Newtons in fixed point (units of kForceQuantum), for the wall-force sums.

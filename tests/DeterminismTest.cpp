@@ -291,10 +291,11 @@ TEST(Determinism, ListedWallsInTheClosingKernelChangeNothing) {
   }
 }
 
-// A run with the structure on its spring: the cone's wall forces evaluated in a kernel of their
-// own after the structure has moved (the wall list), or inside the closing kernel (the one
-// reduction), with the next step's bonds and contacts launched ahead; the load records every 1 ms
-// leave steps without it. The same state and loads as without it, bit for bit.
+// A run with the structure on its spring: the cone's wall forces evaluated after the structure
+// has moved through the wall list, or inside the closing kernel (the one reduction, as an array or
+// over teams: both copy the displacement for the guard at their end), with the next step's bonds
+// and contacts launched ahead; the load records every 1 ms leave steps without it. The same state
+// and loads as without it, bit for bit.
 TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_ahead_" + std::to_string(::getpid()));
@@ -303,7 +304,9 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off", out / "off"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on", out / "on"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce", out / "reduce"));
-  for (const char *form : {"on", "reduce"})
+  ASSERT_TRUE(
+      test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
+  for (const char *form : {"on", "reduce", "reduce_teams"})
     expectSameEnd(out / "off", out / form, form);
   EXPECT_GT(test::jsonNumber(test::readFile(out / "on" / "summary.json"), "Fx_step_max_N"), 1.0);
   fs::remove_all(out);

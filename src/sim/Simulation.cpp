@@ -94,6 +94,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
   closingSums_ = Kokkos::View<long long *, SumsSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
+  displacementCopy_ = Kokkos::View<long long *, MemSpace>("icedem::displacement_copy", 1);
 
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
@@ -310,6 +311,10 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   long long packed[3 * kMaxWalls + 1];
   long long *const sums = launchAhead ? closingSums_.data() : packed;
   const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
+  // The kernel launched ahead tests a copy of the displacement in the device's memory: every one
+  // of its threads reading the host-readable sums across the bus made it several times slower.
+  if (launchAhead)
+    s.displacementCopy = displacementCopy_.data();
   if (wallsInClosing)
     timers_.time("icedem::listed_walls_water_kick", [&] {
       withContactLaw(params_.contactModel, [&](auto law) {
@@ -329,7 +334,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   if (launchAhead) {
     closed_.record();
     const double half = 0.5 * params_.skin;
-    const RebuildGuard guard{sums + 3 * nWalls_, half * half};
+    const RebuildGuard guard{displacementCopy_.data(), half * half};
     withContactLaw(params_.contactModel, [&](auto law) {
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
                                   ListedWallForces<decltype(law)>{}, guard);

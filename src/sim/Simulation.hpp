@@ -248,6 +248,9 @@ private:
   bool forcesAhead_ = false; ///< this step's bond and contact kernel was launched by the last step
   /// The closing kernel's sums (3 a wall + 1), written by the device into host-readable memory.
   Kokkos::View<long long *, SumsSpace> closingSums_;
+  /// The largest squared displacement's bits of the last closing kernel that launched the next
+  /// step's bonds and contacts ahead, in device memory, for their RebuildGuard.
+  Kokkos::View<long long *, MemSpace> displacementCopy_;
   QueueMark closed_;               ///< the queue after the last closing kernel
   WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
   bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
