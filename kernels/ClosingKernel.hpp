@@ -173,50 +173,47 @@ template <class Law> struct ClosingKernel {
   }
 };
 
-/// \brief The closing kernel without the wall contacts ("icedem::water_kick"), over all
-/// particles: water, the wall force, torque and reactions of the particle's list entry, the kick;
-/// the same sums as ClosingKernel (3 a wall, then the largest squared displacement).
-struct ListedClosingKernel {
-  using value_type = long long[];
-  unsigned value_count; ///< 3 per wall + 1
-  ParticleState ps;
-  ClosingSettings s;
-  WallList list;
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    closingSumsJoin(dst, src, value_count);
-  }
-  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, value_type out) const {
-    particle(i, ReduceSink{out, value_count - 1});
-  }
-  KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
-    closeParticle(ps, s, i, sink, [&](const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw) {
-      const int e = list.slot(i);
-      if (e < 0)
-        return;
-      fw = load3(list.force, e);
-      tw = load3(list.torque, e);
-      for (int k = 0; k < s.nWalls; ++k)
-        sink.wall(k, list.reaction(e, 3 * k), list.reaction(e, 3 * k + 1), list.reaction(e, 3 * k + 2));
-    });
+/// \brief A listed particle's wall force, torque and reactions as the wall list's kernel left
+/// them in its entry e (ListedWallForces ran before the closing kernel).
+struct ListedEntryRead {
+  template <class Sink>
+  KOKKOS_INLINE_FUNCTION void operator()(const ParticleState &, const ClosingSettings &s, const WallList &list, int,
+                                         int e, const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &fw, Vec3 &tw,
+                                         const Sink &sink) const {
+    fw = load3(list.force, e);
+    tw = load3(list.torque, e);
+    for (int k = 0; k < s.nWalls; ++k)
+      sink.wall(k, list.reaction(e, 3 * k), list.reaction(e, 3 * k + 1), list.reaction(e, 3 * k + 2));
   }
 };
 
-/// \brief The closing kernel of the wall list with the listed wall contacts in it
-/// ("icedem::listed_walls_water_kick"), for a step whose bond and contact kernel ran before the
-/// structure had moved (Simulation::step, forcesAhead): a listed particle's walls as
-/// ListedWallForces evaluates them (listedWallContacts), then water and kick; the same sums and
-/// bits as that kernel followed by ListedClosingKernel.
-template <class Law> struct ListedWallsClosingKernel {
+/// \brief A listed particle's wall contacts evaluated here, as ListedWallForces evaluates them
+/// (listedWallContacts, the walls of entry e's mask), for a step whose bond and contact kernel ran
+/// before the structure had moved (Simulation::step, forcesAhead).
+template <class Law> struct ListedEntryContacts {
+  ContactState cs;
+  WallView walls;
+  template <class Sink>
+  KOKKOS_INLINE_FUNCTION void operator()(const ParticleState &ps, const ClosingSettings &s, const WallList &list, int i,
+                                         int e, const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw,
+                                         const Sink &sink) const {
+    listedWallContacts<Law>(ps, cs, walls, s, list.mask(e), i, x, v, w, fw, tw,
+                            [&](int k, const long long *q) { sink.wall(k, q[0], q[1], q[2]); });
+  }
+};
+
+/// \brief The closing kernel of the wall list over all particles, without a wall test: water, the
+/// wall force, torque and reactions of the particle's list entry (`Entry`: read from the entry,
+/// ListedEntryRead, "icedem::water_kick"; or evaluated here, ListedEntryContacts,
+/// "icedem::listed_walls_water_kick"), the kick; the same sums as ClosingKernel (3 a wall, then the
+/// largest squared displacement), and with either entry the same bits.
+template <class Entry> struct ListedClosing {
   using value_type = long long[];
   unsigned value_count; ///< 3 per wall + 1
   ParticleState ps;
-  ContactState cs;
-  WallView walls;
   ClosingSettings s;
   WallList list;
+  Entry entry;
   KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
   KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
                                    const ICEDEM_JOIN_QUALIFIER value_type src) const {
@@ -229,13 +226,15 @@ template <class Law> struct ListedWallsClosingKernel {
   KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
     closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
       const int e = list.slot(i);
-      if (e < 0)
-        return;
-      listedWallContacts<Law>(ps, cs, walls, s, list.mask(e), i, x, v, w, fw, tw,
-                              [&](int k, const long long *q) { sink.wall(k, q[0], q[1], q[2]); });
+      if (e >= 0)
+        entry(ps, s, list, i, e, x, v, w, fw, tw, sink);
     });
   }
 };
+/// The wall list's closing kernel after the listed wall forces ("icedem::water_kick").
+using ListedClosingKernel = ListedClosing<ListedEntryRead>;
+/// The wall list's closing kernel with the listed wall contacts in it ("icedem::listed_walls_water_kick").
+template <class Law> using ListedWallsClosingKernel = ListedClosing<ListedEntryContacts<Law>>;
 
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall
 /// + 1), for ClosingItems::ReduceTeams.
@@ -356,7 +355,8 @@ template <class Law>
 void closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
                           const ClosingSettings &settings, const WallList &list, long long *sums,
                           SumsDelivery delivery = SumsDelivery::Copied) {
-  const ListedWallsClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings, list};
+  const ListedWallsClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, settings, list,
+                                        ListedEntryContacts<Law>{cs, walls}};
   reduceClosing("icedem::listed_walls_water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
 }
 
@@ -366,7 +366,7 @@ void closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, 
 /// walls are 1 or 4.
 inline void closeStepListed(const ParticleState &ps, const ClosingSettings &settings, const WallList &list,
                             long long *sums, SumsDelivery delivery = SumsDelivery::Copied) {
-  const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list};
+  const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list, ListedEntryRead{}};
   reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
 }
 
