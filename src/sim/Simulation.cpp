@@ -279,8 +279,6 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   const bool wallsInClosing = forcesAhead_ && listed && particles_.nOwned < params_.wallsInClosingBelow;
   withContactLaw(params_.contactModel, [&](auto law) {
     using Law = decltype(law);
-    const ListedWallForces<Law> wallItems =
-        listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
     if (forcesAhead_) {
       // The bonds and contacts were launched with the last step's closing kernel: the walls alone,
       // now that the structure has moved (the same functor as the fused kernel's wall items), or,
@@ -290,6 +288,8 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
                      [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
     } else if (items == KernelItems::Fused) {
       // The wall list's entries ride along as extra items of the fused kernel.
+      const ListedWallForces<Law> wallItems =
+          listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
                                     wallItems);
