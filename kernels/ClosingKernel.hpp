@@ -6,7 +6,8 @@
 /// largest squared displacement since the last contact-list build that the particles will have
 /// after the next drift (a maximum). The host reads this one array per step: the structure's load
 /// and the rebuild decision of the next step. On a GPU the next step's bond and contact kernel
-/// may already run while it does (Simulation::step, forcesAhead).
+/// may already run while it does (Simulation::step, forcesAhead); such a step's teams leave their
+/// sums by team for the host to add up (TeamSumsKernel), with one wall or four.
 ///
 /// The wall forces are summed in fixed point (integers of kForceQuantum = 2^-24 N): an integer
 /// sum does not depend on its order, so the load on the structure, and with it the whole
@@ -265,6 +266,50 @@ template <class Inner, int N> struct TeamClosingKernel {
   }
 };
 
+/// \brief Where the closing kernel's teams leave their sums instead of one reduction: each team's
+/// N values (3 a wall, then the largest squared displacement's bits) in row league_rank of `rows`
+/// (host-readable), for the host to add up (integers: exact in any order), and the displacement
+/// also as a maximum into `largest` (device memory, zero beforehand), which the next step's
+/// kernel launched ahead tests (RebuildGuard).
+struct TeamSums {
+  long long *rows = nullptr;
+  long long *largest = nullptr;
+};
+
+/// \brief The closing kernel over teams with its sums left per team (TeamSums): the same
+/// per-particle work as TeamClosingKernel; each team joins its threads' sums (a team reduction per
+/// value, integers and a maximum) and its first thread writes them. No block waits for another, as
+/// the last block of one reduction over all teams does.
+template <class Inner, int N> struct TeamSumsKernel {
+  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
+  Inner k;
+  int n, perTeam;
+  TeamSums out;
+  KOKKOS_INLINE_FUNCTION void operator()(const typename Policy::member_type &team) const {
+    FixedClosingSums<N> sums;
+    closingSumsInit(sums.v, N);
+    const int b = team.league_rank() * perTeam, e = b + perTeam < n ? b + perTeam : n;
+    for (int i = b + team.team_rank(); i < e; i += team.team_size())
+      k.particle(i, ReduceSink{sums.v, N - 1});
+    for (int c = 0; c + 1 < N; ++c)
+      team.team_reduce(Kokkos::Sum<long long>(sums.v[c]));
+    team.team_reduce(Kokkos::Max<long long>(sums.v[N - 1]));
+    if (team.team_rank() == 0) {
+      long long *row = out.rows + size_t(team.league_rank()) * N;
+      for (int c = 0; c < N; ++c)
+        row[c] = sums.v[c];
+      Kokkos::atomic_fetch_max(out.largest, sums.v[N - 1]);
+    }
+  }
+};
+
+/// \brief The closing sums (3 nWalls + 1 values) from the `league` rows of TeamSums::rows.
+inline void joinTeamSums(const long long *rows, int league, int count, long long *sums) {
+  closingSumsInit(sums, unsigned(count));
+  for (int t = 0; t < league; ++t)
+    closingSumsJoin(sums, rows + size_t(t) * count, unsigned(count));
+}
+
 /// \brief The team reduction's cut: `size` threads a team and `perTeam` particles a team. On a GPU
 /// one particle a thread in teams of 64 threads (10 137 particles on 159 blocks, where the
 /// RangePolicy reduction takes 40 of 256), until the league reaches 1024 teams; beyond that each
@@ -301,18 +346,24 @@ enum class SumsDelivery { Copied, InPlace };
 /// `sums` (delivered as `delivery` says): over teams with its sums a value of fixed size where
 /// `teams` is set and the walls are 1 (a single structure) or 4 (a four-leg jacket or four single
 /// structures as a batch), otherwise one RangePolicy reduction of a runtime-sized array. The same
-/// integers either way.
+/// integers either way. Delivered in place with `teamSums` set and over teams (then on every
+/// backend), the teams leave their sums in its rows instead (TeamSumsKernel; `sums` is not
+/// written): returns the teams, whose rows joinTeamSums adds up, and 0 otherwise.
 template <class Inner>
-void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *sums,
-                   SumsDelivery delivery) {
+int reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bool teams, long long *sums,
+                  SumsDelivery delivery, const TeamSums &teamSums = {}) {
   using Unmanaged = Kokkos::MemoryTraits<Kokkos::Unmanaged>;
   const bool inPlace = delivery == SumsDelivery::InPlace;
+  int league = 0;
   const auto overTeams = [&](auto n) {
     constexpr int N = decltype(n)::value;
     using Kernel = TeamClosingKernel<Inner, N>;
     const ClosingTeams cut = closingTeamsFor(nOwned, kDeviceMemory);
     const typename Kernel::Policy policy(cut.league, cut.size);
-    if (inPlace) {
+    if (inPlace && teamSums.rows != nullptr) {
+      Kokkos::parallel_for(label, policy, TeamSumsKernel<Inner, N>{k, nOwned, cut.perTeam, teamSums});
+      league = cut.league;
+    } else if (inPlace) {
       const Kokkos::View<FixedClosingSums<N>, SumsSpace, Unmanaged> out(reinterpret_cast<FixedClosingSums<N> *>(sums));
       Kokkos::parallel_reduce(label, policy, Kernel{k, nOwned, cut.perTeam}, out);
     } else {
@@ -322,15 +373,18 @@ void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bo
         sums[c] = out.v[c];
     }
   };
-  if (teams && nWalls == 1)
+  // Sums left per team (TeamSums) go over teams on every backend.
+  const bool byTeams = teams || (inPlace && teamSums.rows != nullptr);
+  if (byTeams && nWalls == 1)
     overTeams(std::integral_constant<int, 4>{});
-  else if (teams && nWalls == 4)
+  else if (byTeams && nWalls == 4)
     overTeams(std::integral_constant<int, 13>{});
   else if (inPlace)
     Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k,
                             Kokkos::View<long long *, SumsSpace, Unmanaged>(sums, 3 * nWalls + 1));
   else
     Kokkos::parallel_reduce(label, RangePolicy(0, nOwned), k, sums);
+  return league;
 }
 
 /// \brief Runs the closing kernel. `sums` (delivered as `delivery` says) receives 3 fixed-point
@@ -339,12 +393,12 @@ void reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, bo
 /// ClosingItems::Reduce or ClosingItems::ReduceTeams (the same sums as a fixed-size value reduced
 /// over teams, with one wall or four; otherwise as Reduce): the same integers either way.
 template <class Law>
-void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-               const ClosingSettings &settings, ClosingItems form, long long *sums,
-               SumsDelivery delivery = SumsDelivery::Copied) {
+int closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+              const ClosingSettings &settings, ClosingItems form, long long *sums,
+              SumsDelivery delivery = SumsDelivery::Copied, const TeamSums &teamSums = {}) {
   const ClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, cs, walls, settings};
-  reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams, sums,
-                delivery);
+  return reduceClosing("icedem::walls_water_kick", k, ps.nOwned, settings.nWalls, form == ClosingItems::ReduceTeams,
+                       sums, delivery, teamSums);
 }
 
 /// \brief The closing kernel of the wall list with the listed wall contacts in it
@@ -352,22 +406,24 @@ void closeStep(Law, const ParticleState &ps, const ContactState &cs, const WallV
 /// as closeStepListed after the listed wall forces. On a GPU the team reduction where the walls
 /// are 1 or 4.
 template <class Law>
-void closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
-                          const ClosingSettings &settings, const WallList &list, long long *sums,
-                          SumsDelivery delivery = SumsDelivery::Copied) {
+int closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                         const ClosingSettings &settings, const WallList &list, long long *sums,
+                         SumsDelivery delivery = SumsDelivery::Copied, const TeamSums &teamSums = {}) {
   const ListedWallsClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, settings, list,
                                         ListedEntryContacts<Law>{cs, walls}};
-  reduceClosing("icedem::listed_walls_water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
+  return reduceClosing("icedem::listed_walls_water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery,
+                       teamSums);
 }
 
 /// \brief The closing kernel after the listed wall forces (ClosingItems::WallList,
 /// "icedem::water_kick"): over all particles without the wall code, adding up the listed
 /// reactions; the same integers in `sums` as closeStep. On a GPU the team reduction where the
 /// walls are 1 or 4.
-inline void closeStepListed(const ParticleState &ps, const ClosingSettings &settings, const WallList &list,
-                            long long *sums, SumsDelivery delivery = SumsDelivery::Copied) {
+inline int closeStepListed(const ParticleState &ps, const ClosingSettings &settings, const WallList &list,
+                           long long *sums, SumsDelivery delivery = SumsDelivery::Copied,
+                           const TeamSums &teamSums = {}) {
   const ListedClosingKernel k{unsigned(3 * settings.nWalls + 1), ps, settings, list, ListedEntryRead{}};
-  reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery);
+  return reduceClosing("icedem::water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery, teamSums);
 }
 
 } // namespace icedem

@@ -117,10 +117,13 @@ constexpr bool kScreenCandidates = !Kokkos::SpaceAccessibility<Kokkos::HostSpace
 /// and the host rebuilds the list and launches it again. The test is the host's own, on the same
 /// bits. Without `displacement2` the kernel always runs.
 struct RebuildGuard {
-  /// the closing sums' largest squared displacement (its bits), as the closing kernel copied it
-  /// into device memory (ClosingSettings::displacementCopy)
+  /// the closing sums' largest squared displacement (its bits), as the closing kernel before left
+  /// it in device memory (ClosingSettings::displacementCopy, or TeamSums::largest)
   const long long *displacement2 = nullptr;
   double limit = 0.0; ///< the square of half the skin
+  /// Where set, the first item zeroes it: the word into which this step's closing kernel gathers
+  /// its largest displacement as a maximum (TeamSums::largest).
+  long long *zero = nullptr;
   KOKKOS_INLINE_FUNCTION bool due() const { return displacement2 != nullptr && bitsDouble(*displacement2) > limit; }
 };
 
@@ -142,6 +145,8 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if constexpr (Fused) {
+      if (i == 0 && guard.zero != nullptr)
+        *guard.zero = 0;
       if (guard.due())
         return;
     }

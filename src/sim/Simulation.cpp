@@ -94,7 +94,10 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   Kokkos::deep_copy(walls_, wh);
   wallForce_.assign(3 * nWalls_, 0.0);
   closingSums_ = Kokkos::View<long long *, SumsSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
-  displacementCopy_ = Kokkos::View<long long *, MemSpace>("icedem::displacement_copy", 1);
+  displacementCopy_ = Kokkos::View<long long *, MemSpace>("icedem::displacement_copy", 2);
+  // Rows for the closing kernel's teams to leave their sums in (one wall or four; TeamSums).
+  closingTeamRows_ = Kokkos::View<long long *, SumsSpace>(
+      "icedem::closing_team_sums", size_t(closingTeamsFor(std::max(1, n), kDeviceMemory).league) * (3 * 4 + 1));
 
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
@@ -241,6 +244,12 @@ void Simulation::rebuildContacts(bool sort) {
 
 void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool forcesAhead) {
   const double dt = params_.dt;
+  // The displacement words of this step's closing kernel and the next one's (by the steps'
+  // parity): each step's fused kernel zeroes its own step's word, into which that step's closing
+  // kernel then writes, and the kernel launched ahead tests the word of the closing kernel before.
+  const long long stepNumber = steps_ + 1;
+  long long *const word = displacementCopy_.data() + (stepNumber & 1);
+  long long *const nextWord = displacementCopy_.data() + ((stepNumber + 1) & 1);
   const KernelItems items = kernelItems();
   for (int k = 0; k < nWalls_; ++k)
     if (!externalMotion_[k]) {
@@ -292,7 +301,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
           listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
-                                    wallItems);
+                                    wallItems, RebuildGuard{nullptr, 0.0, word});
       });
     } else {
       timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
@@ -313,20 +322,29 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
   // The kernel launched ahead tests a copy of the displacement in the device's memory: every one
   // of its threads reading the host-readable sums across the bus made it several times slower.
-  if (launchAhead)
-    s.displacementCopy = displacementCopy_.data();
+  // With one wall or four its teams leave their sums in rows that the host adds up, and gather the
+  // displacement into the word as a maximum: no block waits for the others at its end.
+  TeamSums teamSums;
+  if (launchAhead) {
+    s.displacementCopy = word;
+    if (nWalls_ == 1 || nWalls_ == 4)
+      teamSums = TeamSums{closingTeamRows_.data(), word};
+  }
+  int league = 0;
   if (wallsInClosing)
     timers_.time("icedem::listed_walls_water_kick", [&] {
       withContactLaw(params_.contactModel, [&](auto law) {
-        closeStepListedWalls(law, particles_, contacts_, walls_, s, wallList_, sums, delivery);
+        league = closeStepListedWalls(law, particles_, contacts_, walls_, s, wallList_, sums, delivery, teamSums);
       });
     });
   else if (form == ClosingItems::WallList)
-    timers_.time("icedem::water_kick", [&] { closeStepListed(particles_, s, wallList_, sums, delivery); });
+    timers_.time("icedem::water_kick",
+                 [&] { league = closeStepListed(particles_, s, wallList_, sums, delivery, teamSums); });
   else
     timers_.time("icedem::walls_water_kick", [&] {
-      withContactLaw(params_.contactModel,
-                     [&](auto law) { closeStep(law, particles_, contacts_, walls_, s, form, sums, delivery); });
+      withContactLaw(params_.contactModel, [&](auto law) {
+        league = closeStep(law, particles_, contacts_, walls_, s, form, sums, delivery, teamSums);
+      });
     });
   // The next step's bonds and contacts on the positions the closing kernel's drift gives; they do
   // nothing where its sums find a rebuild due (the test of step()). The walls wait for the
@@ -334,15 +352,18 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   if (launchAhead) {
     closed_.record();
     const double half = 0.5 * params_.skin;
-    const RebuildGuard guard{displacementCopy_.data(), half * half};
+    const RebuildGuard guard{word, half * half, nextWord};
     withContactLaw(params_.contactModel, [&](auto law) {
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
                                   ListedWallForces<decltype(law)>{}, guard);
     });
     forcesAhead_ = true;
     closed_.wait();
-    for (int c = 0; c <= 3 * nWalls_; ++c)
-      packed[c] = sums[c];
+    if (league > 0)
+      joinTeamSums(closingTeamRows_.data(), league, 3 * nWalls_ + 1, packed);
+    else
+      for (int c = 0; c <= 3 * nWalls_; ++c)
+        packed[c] = sums[c];
   }
   // The load on every wall and the rebuild test, over all ranks (integer sums: exact).
   comm_->sumAndMax(packed, 3 * nWalls_, 1);

@@ -248,9 +248,12 @@ private:
   bool forcesAhead_ = false; ///< this step's bond and contact kernel was launched by the last step
   /// The closing kernel's sums (3 a wall + 1), written by the device into host-readable memory.
   Kokkos::View<long long *, SumsSpace> closingSums_;
-  /// The largest squared displacement's bits of the last closing kernel that launched the next
-  /// step's bonds and contacts ahead, in device memory, for their RebuildGuard.
+  /// The largest squared displacement's bits of the closing kernels that launched the next step's
+  /// bonds and contacts ahead, in device memory, for their RebuildGuard: one word for the steps of
+  /// each parity.
   Kokkos::View<long long *, MemSpace> displacementCopy_;
+  /// The closing kernel's rows of sums by team (TeamSums), host-readable.
+  Kokkos::View<long long *, SumsSpace> closingTeamRows_;
   QueueMark closed_;               ///< the queue after the last closing kernel
   WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
   bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
