@@ -337,7 +337,8 @@ TEST(Determinism, ClosingPassesChangeNothing) {
 
 // Four walls (the shrunk HSVA sheet four times as one batch, a cone each): the closing sums as a
 // fixed-size value of 13 integers reduced over teams give the runtime-sized array's bits, every
-// case's loads too.
+// case's loads too; so do the 13 integers left by team and added up on the host (the steps that
+// launch the next forces ahead, TeamSumsKernel).
 TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("icedem_closing4_" + std::to_string(::getpid()));
@@ -357,8 +358,11 @@ TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   ASSERT_TRUE(
       test::runQuiet(args + " --set run.closing_kernel=wall_list --set run.kernel_items=fused", out / "wall_list"));
+  ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=wall_list --set run.kernel_items=fused --set "
+                                    "run.forces_ahead=on",
+                             out / "team_sums"));
   const auto a = readCheckpoint((out / "reduce" / "checkpoint.h5").string());
-  for (const char *form : {"reduce_teams", "wall_list"}) {
+  for (const char *form : {"reduce_teams", "wall_list", "team_sums"}) {
     const auto b = readCheckpoint((out / form / "checkpoint.h5").string());
     for (const char *name :
          {"engine/x", "engine/v", "engine/w", "engine/f", "engine/wall_history", "engine/wall_force"})
@@ -371,6 +375,7 @@ TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
     EXPECT_FALSE(loads.empty()) << sheet;
     EXPECT_EQ(loads, test::readFile(out / "reduce_teams" / sheet / "loads.csv")) << sheet;
     EXPECT_EQ(loads, test::readFile(out / "wall_list" / sheet / "loads.csv")) << sheet;
+    EXPECT_EQ(loads, test::readFile(out / "team_sums" / sheet / "loads.csv")) << sheet;
     EXPECT_GT(test::jsonNumber(test::readFile(out / "reduce" / sheet / "summary.json"), "Fx_step_max_N"), 1.0)
         << sheet << ": the cone is in the ice";
   }
