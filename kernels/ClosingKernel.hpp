@@ -276,21 +276,19 @@ struct TeamSums {
   long long *largest = nullptr;
 };
 
-/// \brief The closing kernel over teams with its sums left per team (TeamSums): the same
-/// per-particle work as TeamClosingKernel; each team joins its threads' sums (a team reduction per
-/// value, integers and a maximum) and its first thread writes them. No block waits for another, as
-/// the last block of one reduction over all teams does.
+/// \brief The closing kernel over teams with its sums left per team (TeamSums): a team's
+/// particles as TeamClosingKernel takes them (`k`); each team joins its threads' sums (a team
+/// reduction per value, integers and a maximum) and its first thread writes them. No block waits
+/// for another, as the last block of one reduction over all teams does.
 template <class Inner, int N> struct TeamSumsKernel {
-  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
-  Inner k;
-  int n, perTeam;
+  using Teams = TeamClosingKernel<Inner, N>;
+  using Policy = typename Teams::Policy;
+  Teams k;
   TeamSums out;
   KOKKOS_INLINE_FUNCTION void operator()(const typename Policy::member_type &team) const {
     FixedClosingSums<N> sums;
-    closingSumsInit(sums.v, N);
-    const int b = team.league_rank() * perTeam, e = b + perTeam < n ? b + perTeam : n;
-    for (int i = b + team.team_rank(); i < e; i += team.team_size())
-      k.particle(i, ReduceSink{sums.v, N - 1});
+    k.init(sums);
+    k(team, sums);
     for (int c = 0; c + 1 < N; ++c)
       team.team_reduce(Kokkos::Sum<long long>(sums.v[c]));
     team.team_reduce(Kokkos::Max<long long>(sums.v[N - 1]));
@@ -361,7 +359,7 @@ int reduceClosing(const char *label, const Inner &k, int nOwned, int nWalls, boo
     const ClosingTeams cut = closingTeamsFor(nOwned, kDeviceMemory);
     const typename Kernel::Policy policy(cut.league, cut.size);
     if (inPlace && teamSums.rows != nullptr) {
-      Kokkos::parallel_for(label, policy, TeamSumsKernel<Inner, N>{k, nOwned, cut.perTeam, teamSums});
+      Kokkos::parallel_for(label, policy, TeamSumsKernel<Inner, N>{Kernel{k, nOwned, cut.perTeam}, teamSums});
       league = cut.league;
     } else if (inPlace) {
       const Kokkos::View<FixedClosingSums<N>, SumsSpace, Unmanaged> out(reinterpret_cast<FixedClosingSums<N> *>(sums));
