@@ -106,6 +106,32 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactSt
   return true;
 }
 
+/// \brief The candidate slots that a screening pass looks at first: a particle's first 32.
+constexpr int kScreenedSlots = 32;
+
+/// \brief The screening pass over particle i's first `screened` candidate slots (device code):
+/// it stores nothing, so that its loads need not wait on stores, and marks the slots with work, a
+/// pair without an intact bond that is within a margin of touching or whose history is not yet
+/// +0.0. The margin (a gap of 1e-6 of the radii's sum) is far beyond round-off, so every slot that
+/// touches or stores is marked: evaluating the marked slots in slot order gives the bits of
+/// evaluating every slot.
+KOKKOS_INLINE_FUNCTION unsigned slotsWithWork(const ParticleState &ps, const BondState &bs, const ContactState &cs,
+                                              const BondRowTest &bonds, int i, int screened) {
+  unsigned work = 0u;
+  const Vec3 xi = load3(ps.x, i);
+  const double ri = ps.radius(i);
+  for (int s = 0; s < screened; ++s) {
+    const int j = cs.partner(i, s);
+    if (bonds.intactBondTo(bs, i, j))
+      continue;
+    const Vec3 d = load3(ps.x, j) - xi;
+    const double reach = (1.0 + 1e-6) * (ri + ps.radius(j));
+    if (dot(d, d) < reach * reach || !positiveZero(load3(cs.history, i, s)))
+      work |= 1u << s;
+  }
+  return work;
+}
+
 /// \brief Whether the contact loop screens a particle's candidates first (ParticleForces): on a
 /// GPU backend, where it measured 0.95-0.98x the step from 1e6 particles up; not on a host
 /// backend, where it gave the bond row test's gain back (docs/performance.md).
@@ -168,26 +194,10 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
       gatherBondForces(bs, i, fb, tb);
     const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
     const BondRowTest bonds(bs, i); // after the bonds: one that broke this step counts as broken
-    // Screened, the first pass over the first 32 slots stores nothing, so that its loads need not
-    // wait on stores: it marks the slots with work, a pair without an intact bond that is within a
-    // margin of touching or whose history is not yet +0.0. The margin (a gap of 1e-6 of the radii's
-    // sum) is far beyond round-off, so every slot that touches or stores is marked: the second
-    // pass evaluates the marked slots in slot order and gives the bits of evaluating every slot.
-    const int screened = Screened ? (count < 32 ? count : 32) : 0;
-    unsigned work = 0u;
-    if constexpr (Screened) {
-      const Vec3 xi = load3(ps.x, i);
-      const double ri = ps.radius(i);
-      for (int s = 0; s < screened; ++s) {
-        const int j = cs.partner(i, s);
-        if (bonds.intactBondTo(bs, i, j))
-          continue;
-        const Vec3 d = load3(ps.x, j) - xi;
-        const double reach = (1.0 + 1e-6) * (ri + ps.radius(j));
-        if (dot(d, d) < reach * reach || !positiveZero(load3(cs.history, i, s)))
-          work |= 1u << s;
-      }
-    }
+    // Screened, the first pass over the first 32 slots marks the slots with work (slotsWithWork),
+    // and the second evaluates the marked slots in slot order.
+    const int screened = Screened ? (count < kScreenedSlots ? count : kScreenedSlots) : 0;
+    const unsigned work = Screened ? slotsWithWork(ps, bs, cs, bonds, i, screened) : 0u;
     for (int s = 0; s < count; ++s) {
       const int j = cs.partner(i, s);
       if (s < screened ? ((work >> s) & 1u) == 0u : bonds.intactBondTo(bs, i, j))
@@ -200,6 +210,177 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
     }
     store3(ps.f, i, fb + f);
     store3(ps.t, i, tb + t);
+  }
+};
+
+/// \brief The lowest set bit of m != 0, and the number of set bits.
+KOKKOS_INLINE_FUNCTION int lowestSetBit(unsigned m) {
+#if defined(__CUDA_ARCH__)
+  return __ffs(int(m)) - 1;
+#else
+  return __builtin_ctz(m);
+#endif
+}
+KOKKOS_INLINE_FUNCTION int setBits(unsigned m) {
+#if defined(__CUDA_ARCH__)
+  return __popc(m);
+#else
+  return __builtin_popcount(m);
+#endif
+}
+
+/// \brief The fused bond and contact kernel over teams, a team's touching pairs shared among its
+/// threads (SimParams::pairsByTeam; "icedem::bonds_contacts"). A team takes kParticles particles,
+/// each thread kPer of them (on a GPU one, in registers: a team is one warp; on a host backend a
+/// team is one thread). Each particle's bonds are evaluated from its own end and its first 32
+/// candidates screened, as one item of ParticleForces does. Where the team has slots with work,
+/// they are listed particle by particle in slot order and evaluated by the team's threads kPairs
+/// at a time, each pair's force and torque left in the team's scratch, and each particle adds its
+/// pairs' in slot order; then it evaluates its slots past the first 32 itself and writes its bonds'
+/// sums plus its contacts': the same sums in the same order as ParticleForces, so the same bits.
+/// A particle with several touching pairs then no longer holds its warp (and the kernel, on a
+/// small sheet, where every warp runs at once) for all of them in a row. The teams past the
+/// particles' take the wall list's entries.
+template <class Law> struct TeamParticleForces {
+  static constexpr int kParticles = 32, kPairs = 32;
+  static constexpr int kPer = kDeviceMemory ? 1 : kParticles; ///< particles a thread
+  using Policy = Kokkos::TeamPolicy<ExecSpace, LightWeight>;
+  struct Shared {
+    double pair[kPairs][6];    ///< a round's pairs: force and torque on the slot's particle
+    unsigned work[kParticles]; ///< the slots with work of each particle
+    int first[kParticles + 1]; ///< the team's list of pairs: particle p's are first[p] .. first[p + 1]
+    int touched[kPairs];       ///< whether a round's pair touches (only those are added)
+  };
+  ParticleForces<Law, true, true> k; ///< the operands, the wall list's entries and the guard
+  int particleTeams = 0, entries = 0;
+
+  static int teamSize() { return kParticles / kPer; }
+  int league() const { return particleTeams + (entries + kParticles - 1) / kParticles; }
+
+  /// The first pair of each particle in the team's list (the counts' exclusive prefix sums) into
+  /// sh.first, and their total.
+  KOKKOS_INLINE_FUNCTION int listPairs(const typename Policy::member_type &team, Shared &sh,
+                                       const unsigned (&work)[kPer]) const {
+#if defined(__CUDA_ARCH__)
+    // One particle a lane of one warp: a scan by shuffles.
+    const int lane = team.team_rank(), mine = setBits(work[0]);
+    int upTo = mine;
+    for (int d = 1; d < kParticles; d <<= 1) {
+      const int below = __shfl_up_sync(0xffffffffu, upTo, d);
+      if (lane >= d)
+        upTo += below;
+    }
+    sh.first[lane] = upTo - mine;
+    sh.work[lane] = work[0];
+    const int total = __shfl_sync(0xffffffffu, upTo, kParticles - 1);
+    if (lane == 0)
+      sh.first[kParticles] = total;
+    team.team_barrier();
+    return total;
+#else
+    int at = 0;
+    for (int u = 0; u < kPer; ++u) {
+      const int p = team.team_rank() * kPer + u;
+      sh.first[p] = at;
+      sh.work[p] = work[u];
+      at += setBits(work[u]);
+    }
+    sh.first[kParticles] = at;
+    team.team_barrier();
+    return at;
+#endif
+  }
+
+  KOKKOS_INLINE_FUNCTION void operator()(const typename Policy::member_type &team) const {
+    const ParticleState &ps = k.ps;
+    const BondState &bs = k.bs;
+    const ContactState &cs = k.cs;
+    if (team.league_rank() == 0 && team.team_rank() == 0 && k.guard.zero != nullptr)
+      *k.guard.zero = 0;
+    if (k.guard.due())
+      return;
+    if (team.league_rank() >= particleTeams) {
+      const int e0 = (team.league_rank() - particleTeams) * kParticles;
+      for (int u = 0; u < kPer; ++u) {
+        const int e = e0 + team.team_rank() * kPer + u;
+        if (e < entries)
+          k.walls(e);
+      }
+      return;
+    }
+    Shared &sh = *static_cast<Shared *>(team.team_shmem().get_shmem(sizeof(Shared)));
+    const int base = team.league_rank() * kParticles;
+    // A thread's particles base + rank kPer + u: their bonds, and the screening of their first 32
+    // candidates. Past the owned particles (the last team's) a slot does nothing.
+    Vec3 fb[kPer], tb[kPer], f[kPer], t[kPer];
+    unsigned work[kPer];
+    for (int u = 0; u < kPer; ++u) {
+      const int i = base + team.team_rank() * kPer + u;
+      work[u] = 0u;
+      if (i < ps.nOwned && ps.flags(i) != kFrozen) {
+        ownSideBondForces(ps, bs, k.bondLaw, k.dt, i, fb[u], tb[u]);
+        const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
+        const BondRowTest bonds(bs, i); // after the bonds: one that broke this step counts as broken
+        work[u] = slotsWithWork(ps, bs, cs, bonds, i, count < kScreenedSlots ? count : kScreenedSlots);
+      }
+    }
+    const int pairs = listPairs(team, sh, work);
+    for (int r0 = 0; r0 < pairs; r0 += kPairs) {
+      const int m = pairs - r0 < kPairs ? pairs - r0 : kPairs;
+      Kokkos::parallel_for(Kokkos::TeamThreadRange(team, m), [&](const int q) {
+        const int e = r0 + q;
+        int lo = 0, hi = kParticles - 1; // the last particle whose pairs start at or before e
+        while (lo < hi) {
+          const int mid = (lo + hi + 1) / 2;
+          if (sh.first[mid] <= e)
+            lo = mid;
+          else
+            hi = mid - 1;
+        }
+        unsigned bits = sh.work[lo];
+        for (int skip = e - sh.first[lo]; skip > 0; --skip)
+          bits &= bits - 1u;
+        const int i = base + lo, slot = lowestSetBit(bits);
+        Vec3 fc, tc;
+        sh.touched[q] = slotContact<Law>(ps, cs, k.law, k.dt, i, slot, cs.partner(i, slot), fc, tc) ? 1 : 0;
+        const double v[6] = {fc.x, fc.y, fc.z, tc.x, tc.y, tc.z};
+        for (int c = 0; c < 6; ++c)
+          sh.pair[q][c] = v[c];
+      });
+      team.team_barrier();
+      for (int u = 0; u < kPer; ++u) {
+        const int p = team.team_rank() * kPer + u;
+        const int b = sh.first[p] > r0 ? sh.first[p] : r0, e = sh.first[p + 1] < r0 + m ? sh.first[p + 1] : r0 + m;
+        for (int q = b - r0; q < e - r0; ++q)
+          if (sh.touched[q]) {
+            f[u] += Vec3{sh.pair[q][0], sh.pair[q][1], sh.pair[q][2]};
+            t[u] += Vec3{sh.pair[q][3], sh.pair[q][4], sh.pair[q][5]};
+          }
+      }
+      team.team_barrier();
+    }
+    // Slots past the first 32 (rows that long are rare), then the sums.
+    for (int u = 0; u < kPer; ++u) {
+      const int i = base + team.team_rank() * kPer + u;
+      if (i >= ps.nOwned)
+        continue;
+      const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
+      if (count > kScreenedSlots && ps.flags(i) != kFrozen) {
+        const BondRowTest bonds(bs, i);
+        for (int s = kScreenedSlots; s < count; ++s) {
+          const int j = cs.partner(i, s);
+          if (bonds.intactBondTo(bs, i, j))
+            continue;
+          Vec3 fc, tc;
+          if (slotContact<Law>(ps, cs, k.law, k.dt, i, s, j, fc, tc)) {
+            f[u] += fc;
+            t[u] += tc;
+          }
+        }
+      }
+      store3(ps.f, i, fb[u] + f[u]);
+      store3(ps.t, i, tb[u] + t[u]);
+    }
   }
 };
 
@@ -229,8 +410,19 @@ void computeContactForces(Law, const ParticleState &ps, const BondState &bs, con
 template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                  const BondLaw &bondLaw, const ContactLaw &law, double dt,
-                                 const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {}) {
+                                 const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {},
+                                 bool pairsByTeam = false) {
   const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
+  if (pairsByTeam) {
+    using Teams = TeamParticleForces<Law>;
+    const Teams teams{ParticleForces<Law, true, true>{ps, bs, cs, bondLaw, law, dt, walls, guard},
+                      (ps.nOwned + Teams::kParticles - 1) / Teams::kParticles, entries};
+    Kokkos::parallel_for("icedem::bonds_contacts",
+                         typename Teams::Policy(teams.league(), Teams::teamSize())
+                             .set_scratch_size(0, Kokkos::PerTeam(sizeof(typename Teams::Shared))),
+                         teams);
+    return;
+  }
   Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned + entries),
                        ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard});
 }

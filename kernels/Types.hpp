@@ -112,6 +112,12 @@ inline ClosingItems closingItemsNamed(const std::string &name) {
 /// engine's choice, on a GPU and not on a host backend (measured; docs/performance.md).
 inline bool forcesAheadNamed(const std::string &name) { return name == "on" || (name == "auto" && kDeviceMemory); }
 
+/// \brief Whether the fused kernel shares its teams' touching pairs among their threads
+/// (SimParams::pairsByTeam), by the name run.contact_pairs and `icedem bench --pairs` give: "team",
+/// "own", or "auto", the engine's choice, on a GPU and not on a host backend (measured;
+/// docs/performance.md).
+inline bool pairsByTeamNamed(const std::string &name) { return name == "team" || (name == "auto" && kDeviceMemory); }
+
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <type_traits>
@@ -184,6 +185,11 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     ContactState loop = plain;
     loop.history = HistoryView("icedem::test_history", n, cs.capacity);
     Kokkos::deep_copy(loop.history, cs.history);
+    // The fused kernel over teams (TeamParticleForces: each team's pairs shared among its
+    // threads, in rounds of 32; the rows have no bonds, so its bond sums are +0.0).
+    ContactState byTeam = plain;
+    byTeam.history = HistoryView("icedem::test_history", n, cs.capacity);
+    Kokkos::deep_copy(byTeam.history, cs.history);
     Vec3View f("icedem::test_f", n), t("icedem::test_t", n);
     for (int step = 0; step < 2; ++step) {
       Kokkos::deep_copy(ps.x, step == 0 ? x : flipped);
@@ -194,27 +200,60 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
       Kokkos::fence();
       auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
       auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);
-      auto sf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
-      auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
+      // Copies of their own (a host backend's mirror view would be ps.f itself, which the team
+      // form writes next).
+      auto sf = Kokkos::create_mirror(ps.f);
+      auto st = Kokkos::create_mirror(ps.t);
+      Kokkos::deep_copy(sf, ps.f);
+      Kokkos::deep_copy(st, ps.t);
       auto hh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plain.history);
       auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), loop.history);
-      long long differ = 0, touching = 0, apart = 0;
+      // The team form writes ps.f and ps.t over the loop's, which are copied above.
+      using Teams = TeamParticleForces<Law>;
+      const Teams teams{
+          ParticleForces<Law, true, true>{ps, bs, byTeam, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}},
+          (n + Teams::kParticles - 1) / Teams::kParticles, 0};
+      Kokkos::parallel_for("icedem::test_contacts_by_team",
+                           typename Teams::Policy(teams.league(), Teams::teamSize())
+                               .set_scratch_size(0, Kokkos::PerTeam(sizeof(typename Teams::Shared))),
+                           teams);
+      Kokkos::fence();
+      auto tf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
+      auto tt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
+      auto th = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), byTeam.history);
+      long long differ = 0, differByTeam = 0, touching = 0, apart = 0;
       for (int i = 0; i < n; ++i) {
         bool any = false;
         for (int c = 0; c < 3; ++c) {
           differ += doubleBits(hf(i, c)) != doubleBits(sf(i, c)) || doubleBits(ht(i, c)) != doubleBits(st(i, c));
+          differByTeam += doubleBits(hf(i, c)) != doubleBits(tf(i, c)) || doubleBits(ht(i, c)) != doubleBits(tt(i, c));
           any = any || hf(i, c) != 0.0;
-          for (int s = 0; s < 3; ++s)
+          for (int s = 0; s < 3; ++s) {
             differ += doubleBits(hh(i, s, c)) != doubleBits(sh(i, s, c));
+            differByTeam += doubleBits(hh(i, s, c)) != doubleBits(th(i, s, c));
+          }
         }
         (any ? touching : apart) += 1;
       }
       EXPECT_EQ(differ, 0) << (kScreened ? "screened" : "not screened") << ", step " << step;
+      EXPECT_EQ(differByTeam, 0) << "pairs shared by team, step " << step;
       // Both kinds of pair are there: about half the gaps are overlaps.
       EXPECT_GT(touching, n / 4);
       EXPECT_GT(apart, n / 4);
     }
   };
+  // The teams' lists of slots with work (a touching pair, or a history not +0.0) are longer than
+  // one round of 32 pairs: the rounds are tested.
+  int longest = 0;
+  for (int b = 0; b < n; b += 32) {
+    int marked = 0;
+    for (int i = b; i < b + 32 && i < n; ++i)
+      for (int s = 0; s < 3; ++s)
+        marked +=
+            doubleBits(history(i, s, 0)) != 0 || doubleBits(history(i, s, 1)) != 0 || doubleBits(history(i, s, 2)) != 0;
+    longest = std::max(longest, marked);
+  }
+  EXPECT_GT(longest, 2 * 32);
   compare(HertzMindlin{}, std::true_type{});
   compare(HertzMindlin{}, std::false_type{});
   compare(LinearSpringDashpot{}, std::true_type{});

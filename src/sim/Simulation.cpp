@@ -301,7 +301,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
           listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
-                                    wallItems, RebuildGuard{nullptr, 0.0, word});
+                                    wallItems, RebuildGuard{nullptr, 0.0, word}, params_.pairsByTeam);
       });
     } else {
       timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
@@ -355,7 +355,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     const RebuildGuard guard{word, half * half, nextWord};
     withContactLaw(params_.contactModel, [&](auto law) {
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
-                                  ListedWallForces<decltype(law)>{}, guard);
+                                  ListedWallForces<decltype(law)>{}, guard, params_.pairsByTeam);
     });
     forcesAhead_ = true;
     closed_.wait();
