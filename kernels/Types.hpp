@@ -114,9 +114,9 @@ inline bool forcesAheadNamed(const std::string &name) { return name == "on" || (
 
 /// \brief Whether the fused kernel shares its teams' touching pairs among their threads
 /// (SimParams::pairsByTeam), by the name run.contact_pairs and `icedem bench --pairs` give: "team",
-/// "own", or "auto", the engine's choice, on a GPU and not on a host backend (measured;
-/// docs/performance.md).
-inline bool pairsByTeamNamed(const std::string &name) { return name == "team" || (name == "auto" && kDeviceMemory); }
+/// "own", or "auto", the engine's choice: own on every backend (on a GPU the team form gained 1.05x
+/// on the HSVA run and lost 0.90x on the bench's sheets without rubble; docs/performance.md).
+inline bool pairsByTeamNamed(const std::string &name) { return name == "team"; }
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;

@@ -73,11 +73,9 @@ int main(int argc, char **argv) {
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
   benchCmd
-      ->add_option(
-          "--pairs", bench.pairs,
-          "who evaluates the fused kernel's touching pairs: auto (the engine's choice: team with a GPU, own on "
-          "a host backend), own (each particle's thread) or team (shared among a team of 32 particles' "
-          "threads; results identical)")
+      ->add_option("--pairs", bench.pairs,
+                   "who evaluates the fused kernel's touching pairs: auto (the engine's choice: own), own (each "
+                   "particle's thread) or team (shared among a team of 32 particles' threads; results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "own", "team"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
