@@ -278,6 +278,7 @@ template <class Law> struct TeamParticleForces {
     team.team_barrier();
     return total;
 #else
+    // A team is one thread, which holds all its particles.
     int at = 0;
     for (int u = 0; u < kPer; ++u) {
       const int p = team.team_rank() * kPer + u;
