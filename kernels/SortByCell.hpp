@@ -5,6 +5,8 @@
 #include "State.hpp"
 #include <Kokkos_Sort.hpp>
 
+#include <cfloat>
+
 namespace icedem {
 
 /// \brief Uniform grid of cubic cells over a box.
@@ -21,6 +23,60 @@ struct CellGrid {
   }
   long long cells() const { return (long long)nx * ny * nz; }
 };
+
+/// \brief The smallest and largest coordinate along each axis of a set of particles, joined
+/// as a sum (Kokkos::Sum): a join takes the smaller of the lows and the larger of the highs, exact.
+struct Bounds {
+  double lo[3], hi[3];
+  KOKKOS_INLINE_FUNCTION Bounds &operator+=(const Bounds &o) {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = o.lo[d] < lo[d] ? o.lo[d] : lo[d];
+      hi[d] = o.hi[d] > hi[d] ? o.hi[d] : hi[d];
+    }
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile Bounds &o) volatile {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = o.lo[d] < lo[d] ? o.lo[d] : lo[d];
+      hi[d] = o.hi[d] > hi[d] ? o.hi[d] : hi[d];
+    }
+  }
+};
+
+} // namespace icedem
+
+namespace Kokkos {
+/// The join's identity: no particle (+DBL_MAX lows, -DBL_MAX highs, as Kokkos::Min and Max start).
+template <> struct reduction_identity<icedem::Bounds> {
+  KOKKOS_FORCEINLINE_FUNCTION static icedem::Bounds sum() {
+    return icedem::Bounds{{DBL_MAX, DBL_MAX, DBL_MAX}, {-DBL_MAX, -DBL_MAX, -DBL_MAX}};
+  }
+};
+} // namespace Kokkos
+
+namespace icedem {
+
+/// \brief The smallest and largest coordinate of the particles along each axis, in one pass
+/// (kernel "icedem::bounds"; +-DBL_MAX without particles).
+struct ParticleBounds {
+  Vec3View x;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Bounds &b) const {
+    for (int d = 0; d < 3; ++d) {
+      const double c = x(i, d);
+      b.lo[d] = c < b.lo[d] ? c : b.lo[d];
+      b.hi[d] = c > b.hi[d] ? c : b.hi[d];
+    }
+  }
+};
+
+inline void particleBounds(const ParticleState &ps, double (&lo)[3], double (&hi)[3]) {
+  Bounds b;
+  Kokkos::parallel_reduce("icedem::bounds", RangePolicy(0, ps.n), ParticleBounds{ps.x}, Kokkos::Sum<Bounds>(b));
+  for (int d = 0; d < 3; ++d) {
+    lo[d] = b.lo[d];
+    hi[d] = b.hi[d];
+  }
+}
 
 using KeyView = Kokkos::View<long long *, MemSpace>;
 
@@ -83,6 +139,26 @@ inline void buildCellList(const ParticleState &ps, const CellGrid &grid, CellLis
       });
 }
 
+/// \brief The cell list of particles just put into the list's own order (permuteParticles with
+/// cl.order): new particle k is old particle order(k), so it lies in that particle's cell, the
+/// order is the identity and every cell keeps its range. The same keys, cells, order and ranges
+/// as buildCellList over the permuted particles, without a second sort (kernels
+/// "icedem::cell_keys", "icedem::cell_order").
+inline void cellListInItsOrder(CellList &cl, int n) {
+  auto keys = cl.keys;
+  auto cell = cl.cell;
+  auto order = cl.order;
+  Kokkos::parallel_for(
+      "icedem::cell_keys", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { keys(k) = cell(order(k)); });
+  Kokkos::parallel_for(
+      "icedem::cell_order", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) {
+        const long long c = keys(k);
+        cell(k) = int(c);
+        keys(k) = c * n + k;
+        order(k) = k;
+      });
+}
+
 /// \brief One field gathered into the order `order` (new index k holds old particle order(k)),
 /// an index field mapped into the new order by `inverse`.
 template <class Fd> struct PermuteField {
@@ -135,6 +211,34 @@ template <class Fd> struct PermuteSlot {
 /// keep one launch each.
 constexpr long long kSortBySlotAbove = 16LL << 20;
 
+/// \brief Device memory that a sort gathers its fields through, kept from one sort to the next
+/// (Simulation holds one), so that a sort of a small system allocates and frees nothing: each
+/// field, or each slot of a field sorted by slot, of at most `limit` bytes is gathered into the
+/// buffer and copied back in place, and the inverse permutation is kept too while it fits the
+/// limit. Larger ones are allocated for the sort as without it (their sort's own traffic is
+/// then the larger cost). The buffer grows to the largest such gather and stays.
+struct SortScratch {
+  long long limit = kSortBySlotAbove;
+  Kokkos::View<double *, MemSpace> buffer; ///< 8-byte words
+  IntView inverse;
+
+  /// Whether a gather of `bytes` goes through the buffer (grown to hold it where needed).
+  bool holds(long long bytes) {
+    if (bytes > limit)
+      return false;
+    const size_t words = size_t((bytes + 7) / 8);
+    if (buffer.extent(0) < words) {
+      Kokkos::fence(); // the buffer may still be read by the last field's copy
+      buffer = Kokkos::View<double *, MemSpace>();
+      buffer = Kokkos::View<double *, MemSpace>(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::sortScratch"),
+                                                words);
+    }
+    return true;
+  }
+  template <class T> T *data() const { return reinterpret_cast<T *>(buffer.data()); }
+  long long bytes() const { return (long long)(buffer.span() * sizeof(double) + inverse.span() * sizeof(int)); }
+};
+
 /// \brief Puts every field of `st` into the order `order`, one field at a time: a field with
 /// the role kSorted is gathered into a new View that then replaces it; any other (scratch,
 /// written before it is read) is freed and allocated again, zeroed. Only one field is ever
@@ -143,7 +247,8 @@ constexpr long long kSortBySlotAbove = 16LL << 20;
 /// through a scratch column of one slot (two kernels a slot instead of one a field): the sort
 /// then needs one slot beside the state, not a field.
 template <class State>
-void permuteState(State &st, int n, const IntView &order, const IntView &inverse, long long bySlotAbove) {
+void permuteState(State &st, int n, const IntView &order, const IntView &inverse, long long bySlotAbove,
+                  SortScratch *scratch) {
   FieldTable<State>::visit([&](auto field) {
     using Fd = decltype(field);
     using View = typename Fd::view_type;
@@ -160,8 +265,13 @@ void permuteState(State &st, int n, const IntView &order, const IntView &inverse
       const long long bytes = (long long)(member.span() * sizeof(typename Fd::value_type));
       if (Fd::slots != Slots::None && bytes > bySlotAbove) {
         using Slot = PermuteSlot<Fd>;
-        const typename Slot::Column column(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::sortColumn"), n,
-                                           Fd::components);
+        using Value = typename Fd::value_type;
+        const long long columnBytes = (long long)n * Fd::components * (long long)sizeof(Value);
+        const typename Slot::Column column =
+            scratch != nullptr && scratch->holds(columnBytes)
+                ? typename Slot::Column(scratch->template data<Value>(), n, Fd::components)
+                : typename Slot::Column(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::sortColumn"), n,
+                                        Fd::components);
         for (int s = 0; s < slots; ++s) {
           const Slot k{member, column, order, inverse, s};
           Kokkos::parallel_for("icedem::sort_permute",
@@ -171,10 +281,22 @@ void permuteState(State &st, int n, const IntView &order, const IntView &inverse
         }
         return;
       }
+      if (scratch != nullptr && scratch->holds(bytes)) {
+        // Gathered into the buffer (a View over it, of the field's type and extents) and copied back.
+        const View through = make(scratch->template data<typename Fd::value_type>());
+        Kokkos::parallel_for("icedem::sort_permute", RangePolicy(0, n),
+                             PermuteField<Fd>{member, through, order, inverse});
+        Kokkos::deep_copy(ExecSpace(), member, through);
+        return;
+      }
       const View to = make(Kokkos::view_alloc(Kokkos::WithoutInitializing, label));
       Kokkos::parallel_for("icedem::sort_permute", RangePolicy(0, n), PermuteField<Fd>{member, to, order, inverse});
       member = to;
     } else {
+      if (scratch != nullptr && int(member.extent(0)) == n) {
+        Kokkos::deep_copy(ExecSpace(), member, field.empty); // filled again in place
+        return;
+      }
       member = View();
       member = make(label);
       if (field.empty != typename Fd::value_type(0))
@@ -185,17 +307,25 @@ void permuteState(State &st, int n, const IntView &order, const IntView &inverse
 
 /// \brief Gathers every field with the role kSorted (State.hpp) into the order `order` (new
 /// index k holds old particle order(k)), index fields mapped into the new order; the scratch
-/// fields start again from zero. Fields of slots larger than `bySlotAbove` bytes go one slot at
-/// a time (permuteState).
+/// fields start again from zero (their empty value). Fields of slots larger than `bySlotAbove`
+/// bytes go one slot at a time (permuteState). With `scratch`, gathers of up to its limit go
+/// through its buffer and the fields stay where they are.
 inline void permuteParticles(ParticleState &ps, BondState &bs, ContactState &cs, const IntView &order,
-                             long long bySlotAbove = kSortBySlotAbove) {
+                             long long bySlotAbove = kSortBySlotAbove, SortScratch *scratch = nullptr) {
   const int n = ps.n;
-  IntView inverse(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::inversePermutation"), n);
+  IntView inverse;
+  if (scratch != nullptr && (long long)n * (long long)sizeof(int) <= scratch->limit) {
+    if (int(scratch->inverse.extent(0)) != n)
+      scratch->inverse = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::inversePermutation"), n);
+    inverse = scratch->inverse;
+  } else {
+    inverse = IntView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "icedem::inversePermutation"), n);
+  }
   Kokkos::parallel_for(
       "icedem::sort_inverse", RangePolicy(0, n), KOKKOS_LAMBDA(const int k) { inverse(order(k)) = k; });
-  permuteState(ps, n, order, inverse, bySlotAbove);
-  permuteState(bs, n, order, inverse, bySlotAbove);
-  permuteState(cs, n, order, inverse, bySlotAbove);
+  permuteState(ps, n, order, inverse, bySlotAbove, scratch);
+  permuteState(bs, n, order, inverse, bySlotAbove, scratch);
+  permuteState(cs, n, order, inverse, bySlotAbove, scratch);
 }
 
 } // namespace icedem

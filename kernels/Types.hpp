@@ -71,6 +71,14 @@ inline KernelItems kernelItemsNamed(const std::string &name) {
                             : KernelItems::Auto;
 }
 
+/// \brief The name of resolved items, as run.kernel_items spells it (for the summary).
+inline const char *kernelItemsName(KernelItems items) {
+  return items == KernelItems::Particle ? "particle"
+         : items == KernelItems::Slot   ? "slot"
+         : items == KernelItems::Fused  ? "fused"
+                                        : "auto";
+}
+
 /// \brief How the closing kernel (walls, water, second half kick) gathers its sums: the wall
 /// forces in fixed point and the largest displacement. Every form gives the same integers, so the
 /// same result bit for bit; only the speed differs.
@@ -107,16 +115,18 @@ inline ClosingItems closingItemsNamed(const std::string &name) {
                                   : ClosingItems::Auto;
 }
 
+/// \brief The name of resolved passes, as run.closing_kernel spells it (for the summary).
+inline const char *closingItemsName(ClosingItems items) {
+  return items == ClosingItems::Reduce        ? "reduce"
+         : items == ClosingItems::ReduceTeams ? "reduce_teams"
+         : items == ClosingItems::WallList    ? "wall_list"
+                                              : "auto";
+}
+
 /// \brief Whether the next step's bonds and contacts are launched ahead (SimParams::forcesAhead),
 /// by the name run.forces_ahead and `icedem bench --ahead` give: "on", "off", or "auto", the
 /// engine's choice, on a GPU and not on a host backend (measured; docs/performance.md).
 inline bool forcesAheadNamed(const std::string &name) { return name == "on" || (name == "auto" && kDeviceMemory); }
-
-/// \brief Whether the fused kernel shares its teams' touching pairs among their threads
-/// (SimParams::pairsByTeam), by the name run.contact_pairs and `icedem bench --pairs` give: "team",
-/// "own", or "auto", the engine's choice: own on every backend (on a GPU the team form gained 1.05x
-/// on the HSVA run and lost 0.90x on the bench's sheets without rubble; docs/performance.md).
-inline bool pairsByTeamNamed(const std::string &name) { return name == "team"; }
 
 /// The end of the id range that holds every particle ([0, kAllIds) selects all of them).
 constexpr int kAllIds = 2147483647;

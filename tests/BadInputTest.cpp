@@ -121,12 +121,6 @@ TEST(BadInput, TimeStepAboveStableBound) {
   expectRejected(p.string() + " --set run.dt=1e-3", {"run.dt = 0.001", "exceeds the stable bound", "allowed"});
 }
 
-TEST(BadInput, PairsByTeamNeedTheFusedKernel) {
-  const auto p = writeCase("valid.toml", kValid);
-  expectRejected(p.string() + " --set run.contact_pairs=team --set run.kernel_items=particle",
-                 {"run.contact_pairs = \"team\"", "fused", "allowed"});
-}
-
 TEST(BadInput, InconsistentStiffness) {
   const auto p = writeCase("valid.toml", kValid);
   expectRejected(p.string() + " --set ice.youngs_modulus=1e7", {"youngs_modulus", "kn", "exactly one"});

@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <random>
 #include <type_traits>
@@ -185,11 +184,6 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     ContactState loop = plain;
     loop.history = HistoryView("icedem::test_history", n, cs.capacity);
     Kokkos::deep_copy(loop.history, cs.history);
-    // The fused kernel over teams (TeamParticleForces: each team's pairs shared among its
-    // threads, in rounds of 32; the rows have no bonds, so its bond sums are +0.0).
-    ContactState byTeam = plain;
-    byTeam.history = HistoryView("icedem::test_history", n, cs.capacity);
-    Kokkos::deep_copy(byTeam.history, cs.history);
     Vec3View f("icedem::test_f", n), t("icedem::test_t", n);
     for (int step = 0; step < 2; ++step) {
       Kokkos::deep_copy(ps.x, step == 0 ? x : flipped);
@@ -200,174 +194,29 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
       Kokkos::fence();
       auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
       auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);
-      // Copies of their own (a host backend's mirror view would be ps.f itself, which the team
-      // form writes next).
-      auto sf = Kokkos::create_mirror(ps.f);
-      auto st = Kokkos::create_mirror(ps.t);
-      Kokkos::deep_copy(sf, ps.f);
-      Kokkos::deep_copy(st, ps.t);
+      auto sf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
+      auto st = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
       auto hh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), plain.history);
       auto sh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), loop.history);
-      // The team form writes ps.f and ps.t over the loop's, which are copied above.
-      using Teams = TeamParticleForces<Law>;
-      const Teams teams{
-          ParticleForces<Law, true, true>{ps, bs, byTeam, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}},
-          (n + Teams::kParticles - 1) / Teams::kParticles, 0};
-      Kokkos::parallel_for("icedem::test_contacts_by_team",
-                           typename Teams::Policy(teams.league(), Teams::teamSize())
-                               .set_scratch_size(0, Kokkos::PerTeam(sizeof(typename Teams::Shared))),
-                           teams);
-      Kokkos::fence();
-      auto tf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
-      auto tt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
-      auto th = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), byTeam.history);
-      long long differ = 0, differByTeam = 0, touching = 0, apart = 0;
+      long long differ = 0, touching = 0, apart = 0;
       for (int i = 0; i < n; ++i) {
         bool any = false;
         for (int c = 0; c < 3; ++c) {
           differ += doubleBits(hf(i, c)) != doubleBits(sf(i, c)) || doubleBits(ht(i, c)) != doubleBits(st(i, c));
-          differByTeam += doubleBits(hf(i, c)) != doubleBits(tf(i, c)) || doubleBits(ht(i, c)) != doubleBits(tt(i, c));
           any = any || hf(i, c) != 0.0;
-          for (int s = 0; s < 3; ++s) {
+          for (int s = 0; s < 3; ++s)
             differ += doubleBits(hh(i, s, c)) != doubleBits(sh(i, s, c));
-            differByTeam += doubleBits(hh(i, s, c)) != doubleBits(th(i, s, c));
-          }
         }
         (any ? touching : apart) += 1;
       }
       EXPECT_EQ(differ, 0) << (kScreened ? "screened" : "not screened") << ", step " << step;
-      EXPECT_EQ(differByTeam, 0) << "pairs shared by team, step " << step;
       // Both kinds of pair are there: about half the gaps are overlaps.
       EXPECT_GT(touching, n / 4);
       EXPECT_GT(apart, n / 4);
     }
   };
-  // The teams' lists of slots with work (a touching pair, or a history not +0.0) are longer than
-  // one round of 32 pairs: the rounds are tested.
-  int longest = 0;
-  for (int b = 0; b < n; b += 32) {
-    int marked = 0;
-    for (int i = b; i < b + 32 && i < n; ++i)
-      for (int s = 0; s < 3; ++s)
-        marked +=
-            doubleBits(history(i, s, 0)) != 0 || doubleBits(history(i, s, 1)) != 0 || doubleBits(history(i, s, 2)) != 0;
-    longest = std::max(longest, marked);
-  }
-  EXPECT_GT(longest, 2 * 32);
   compare(HertzMindlin{}, std::true_type{});
   compare(HertzMindlin{}, std::false_type{});
   compare(LinearSpringDashpot{}, std::true_type{});
   compare(LinearSpringDashpot{}, std::false_type{});
-}
-
-TEST(ContactKernel, PairsSharedByTeamKeepEachParticlesOrder) {
-  // A heap of spheres in which most touch several others: 256 particles at random in a box a few
-  // diameters wide, each with every neighbour within 1.2 diameters as a candidate (up to 12, in
-  // index order), histories loaded at random. The fused kernel over teams, its pairs shared among
-  // the team's threads (several rounds of 32 a team), against one item a particle: the same forces,
-  // torques and histories bit for bit, which needs each particle's pairs added in slot order.
-  const int n = 256, cap = 12;
-  const double r = 0.05, dt = 2e-6;
-  ParticleState ps;
-  ps.allocate(n);
-  BondState bs;
-  bs.allocate(n, 1);
-  ContactState cs;
-  cs.allocate(n, cap, 1);
-  auto x = Kokkos::create_mirror_view(ps.x);
-  auto v = Kokkos::create_mirror_view(ps.v);
-  auto w = Kokkos::create_mirror_view(ps.w);
-  auto radius = Kokkos::create_mirror_view(ps.radius);
-  auto mass = Kokkos::create_mirror_view(ps.mass);
-  auto inertia = Kokkos::create_mirror_view(ps.inertia);
-  auto id = Kokkos::create_mirror_view(ps.id);
-  auto count = Kokkos::create_mirror_view(cs.count);
-  auto partner = Kokkos::create_mirror_view(cs.partner);
-  auto partnerId = Kokkos::create_mirror_view(cs.partnerId);
-  auto history = Kokkos::create_mirror_view(cs.history);
-  std::mt19937_64 rng(2016);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const double box = 6.0 * r;
-  for (int i = 0; i < n; ++i) {
-    radius(i) = r * (1.0 + 0.05 * unit(rng));
-    mass(i) = 900.0 * 4.0 / 3.0 * M_PI * std::pow(radius(i), 3);
-    inertia(i) = 0.4 * mass(i) * radius(i) * radius(i);
-    id(i) = (7919 * i) % n;
-    for (int c = 0; c < 3; ++c) {
-      x(i, c) = box * unit(rng);
-      v(i, c) = 0.1 * unit(rng);
-      w(i, c) = unit(rng);
-    }
-  }
-  long long touching = 0, most = 0;
-  for (int i = 0; i < n; ++i) {
-    int c = 0, touch = 0;
-    for (int j = 0; j < n && c < cap; ++j) {
-      if (j == i)
-        continue;
-      const Vec3 d{x(j, 0) - x(i, 0), x(j, 1) - x(i, 1), x(j, 2) - x(i, 2)};
-      if (norm(d) > 1.2 * (radius(i) + radius(j)))
-        continue;
-      touch += norm(d) < radius(i) + radius(j);
-      partner(i, c) = j;
-      partnerId(i, c) = id(j);
-      for (int k = 0; k < 3; ++k)
-        history(i, c, k) = rng() % 2 ? 0.0 : 1e-7 * unit(rng);
-      ++c;
-    }
-    count(i) = c;
-    touching += touch;
-    most = std::max<long long>(most, touch);
-  }
-  ASSERT_GT(most, 3) << "particles touching several others";
-  ASSERT_GT(touching, n) << "most particles touch";
-  Kokkos::deep_copy(ps.x, x);
-  Kokkos::deep_copy(ps.v, v);
-  Kokkos::deep_copy(ps.w, w);
-  Kokkos::deep_copy(ps.radius, radius);
-  Kokkos::deep_copy(ps.mass, mass);
-  Kokkos::deep_copy(ps.inertia, inertia);
-  Kokkos::deep_copy(ps.id, id);
-  Kokkos::deep_copy(cs.count, count);
-  Kokkos::deep_copy(cs.partner, partner);
-  Kokkos::deep_copy(cs.partnerId, partnerId);
-  Kokkos::deep_copy(cs.history, history);
-  ContactLaw law;
-  law.modulus = 1e9;
-  law.zeta = 0.2;
-  law.mu = 0.4;
-  using Law = HertzMindlin;
-  using HistoryView = decltype(cs.history);
-  ContactState byTeam = cs;
-  byTeam.history = HistoryView("icedem::test_history", n, cap);
-  Kokkos::deep_copy(byTeam.history, cs.history);
-  Kokkos::parallel_for(
-      "icedem::test_contacts", RangePolicy(0, n),
-      ParticleForces<Law, true, true>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}});
-  Kokkos::fence();
-  auto of = Kokkos::create_mirror(ps.f);
-  auto ot = Kokkos::create_mirror(ps.t);
-  Kokkos::deep_copy(of, ps.f);
-  Kokkos::deep_copy(ot, ps.t);
-  using Teams = TeamParticleForces<Law>;
-  const Teams teams{
-      ParticleForces<Law, true, true>{ps, bs, byTeam, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}},
-      (n + Teams::kParticles - 1) / Teams::kParticles, 0};
-  Kokkos::parallel_for("icedem::test_contacts_by_team",
-                       typename Teams::Policy(teams.league(), Teams::teamSize())
-                           .set_scratch_size(0, Kokkos::PerTeam(sizeof(typename Teams::Shared))),
-                       teams);
-  Kokkos::fence();
-  auto tf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.f);
-  auto tt = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.t);
-  auto oh = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), cs.history);
-  auto th = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), byTeam.history);
-  long long differ = 0;
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < 3; ++c) {
-      differ += doubleBits(of(i, c)) != doubleBits(tf(i, c)) || doubleBits(ot(i, c)) != doubleBits(tt(i, c));
-      for (int s = 0; s < cap; ++s)
-        differ += doubleBits(oh(i, s, c)) != doubleBits(th(i, s, c));
-    }
-  EXPECT_EQ(differ, 0);
 }

@@ -301,18 +301,24 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   const fs::path out = fs::temp_directory_path() / ("icedem_ahead_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string hsva = shrunkHsva() + " --set run.kernel_items=fused";
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off --set run.contact_pairs=own", out / "off"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off", out / "off"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on", out / "on"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(
       test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
-  // The fused kernel's touching pairs shared among its teams' threads (TeamParticleForces), with
-  // the next forces launched ahead and without (the wall list's entries then in its further teams).
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.contact_pairs=team", out / "team"));
-  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off --set run.contact_pairs=team", out / "team_off"));
-  for (const char *form : {"on", "reduce", "reduce_teams", "team", "team_off"})
+  for (const char *form : {"on", "reduce", "reduce_teams"})
     expectSameEnd(out / "off", out / form, form);
   EXPECT_GT(test::jsonNumber(test::readFile(out / "on" / "summary.json"), "Fx_step_max_N"), 1.0);
+  // Each summary names the forms its run took, so that timings of the same case can be told apart.
+  const std::string off = test::readFile(out / "off" / "summary.json");
+  const std::string on = test::readFile(out / "on" / "summary.json");
+  for (const char *entry : {"\"items\": \"fused\"", "\"closing\": \"wall_list\"", "\"drift\": \"fused\""}) {
+    EXPECT_NE(off.find(entry), std::string::npos) << entry;
+    EXPECT_NE(on.find(entry), std::string::npos) << entry;
+  }
+  EXPECT_NE(off.find("\"forces_ahead\": false"), std::string::npos);
+  EXPECT_NE(on.find("\"forces_ahead\": true"), std::string::npos);
+  EXPECT_NE(test::readFile(out / "reduce" / "summary.json").find("\"closing\": \"reduce\""), std::string::npos);
   fs::remove_all(out);
 }
 

@@ -10,6 +10,9 @@
 #include <utility>
 
 #include "kernels/NeighborList.hpp"
+#include "kernels/SortByCell.hpp"
+
+#include <cfloat>
 
 using namespace icedem;
 using namespace icedem::test;
@@ -147,6 +150,75 @@ HostRows host(const ContactState &c) {
 }
 
 } // namespace
+
+// After the particles are put into the cell list's order, the list derived from the old one
+// (cellListInItsOrder) is the list a new binning gives: the same keys, cells, order and ranges;
+// and the bounds of one pass are the particles' smallest and largest coordinates.
+TEST(CellList, TheListInItsOrderIsTheListOfANewBinning) {
+  const Scene s = randomPacking(900, 11);
+  ParticleState ps;
+  const int n = int(s.particles.size());
+  ps.allocate(n);
+  auto x = Kokkos::create_mirror(ps.x); // a copy of its own: the sort below writes ps.x in place
+  double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) {
+      const double c = d == 0 ? s.particles[i].x.x : d == 1 ? s.particles[i].x.y : s.particles[i].x.z;
+      x(i, d) = c;
+      lo[d] = std::min(lo[d], c);
+      hi[d] = std::max(hi[d], c);
+    }
+  Kokkos::deep_copy(ps.x, x);
+  double blo[3], bhi[3];
+  particleBounds(ps, blo, bhi);
+  for (int d = 0; d < 3; ++d) {
+    EXPECT_EQ(blo[d], lo[d]) << d;
+    EXPECT_EQ(bhi[d], hi[d]) << d;
+  }
+  ParticleState none;
+  particleBounds(none, blo, bhi);
+  EXPECT_EQ(blo[0], DBL_MAX);
+  EXPECT_EQ(bhi[2], -DBL_MAX);
+
+  BondState bs;
+  bs.allocate(n, 1);
+  ContactState cs;
+  cs.allocate(n, 1, 1);
+  CellGrid grid;
+  grid.ox = lo[0];
+  grid.oy = lo[1];
+  grid.oz = lo[2];
+  grid.nx = grid.ny = 12;
+  grid.nz = 5;
+  grid.invSize = 1.0 / 0.021;
+  CellList derived;
+  buildCellList(ps, grid, derived);
+  SortScratch scratch;
+  permuteParticles(ps, bs, cs, derived.order, kSortBySlotAbove, &scratch);
+  cellListInItsOrder(derived, n);
+  CellList binned;
+  buildCellList(ps, grid, binned);
+  auto same = [&](const auto &a, const auto &b, const char *what) {
+    const auto ha = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), a);
+    const auto hb = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), b);
+    ASSERT_EQ(ha.extent(0), hb.extent(0)) << what;
+    int differ = 0;
+    for (size_t k = 0; k < ha.extent(0); ++k)
+      differ += ha(k) != hb(k) ? 1 : 0;
+    EXPECT_EQ(differ, 0) << what;
+  };
+  same(derived.keys, binned.keys, "keys");
+  same(derived.cell, binned.cell, "cell");
+  same(derived.order, binned.order, "order");
+  same(derived.cellStart, binned.cellStart, "cellStart");
+  same(derived.cellEnd, binned.cellEnd, "cellEnd");
+  // The binning did sort: the particles were not in cell order before.
+  int moved = 0;
+  auto x2 = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), ps.x);
+  for (int i = 0; i < n; ++i)
+    moved += x2(i, 0) != x(i, 0) ? 1 : 0;
+  EXPECT_GT(moved, n / 2);
+}
 
 // The rebuild in place (each row from its own old row) against the build beside the old list:
 // the same rows, slot for slot, with the same history, unused slots empty; and a row that

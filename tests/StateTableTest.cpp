@@ -189,6 +189,42 @@ TEST(StateTable, SortPermutationCarriesEveryField) {
   }
 }
 
+// Through a kept scratch (SortScratch, as the engine sorts): every field carried as without it,
+// the scratch fields refilled with their empty value, whole fields and fields by slot; the second
+// sort allocates nothing and leaves every field where it was.
+TEST(StateTable, SortThroughItsScratchCarriesEveryFieldAndAllocatesNothingAgain) {
+  for (const long long bySlotAbove : {kSortBySlotAbove, 0LL}) {
+    const std::string how = bySlotAbove > 0 ? "by field" : "by slot";
+    const States original = filled();
+    const std::vector<int> order = {4, 0, 6, 2, 5, 1, 3};
+    std::vector<int> back(kN), identity(kN);
+    for (int k = 0; k < kN; ++k) {
+      back[order[k]] = k;
+      identity[k] = k;
+    }
+    States s = filled();
+    SortScratch scratch;
+    permuteParticles(s.p, s.b, s.c, toView(order), bySlotAbove, &scratch);
+    EXPECT_EQ(expectMoved(original, s, order, kSorted, "through the scratch " + how), fieldsWithRole(kSorted));
+    EXPECT_GT(scratch.bytes(), 0);
+    std::vector<const void *> where;
+    forEachField([&](auto field) { where.push_back(decltype(field)::in(s.p, s.b, s.c).data()); });
+    const IntView backView = toView(back);
+    {
+      MemoryWatch watch;
+      permuteParticles(s.p, s.b, s.c, backView, bySlotAbove, &scratch);
+      Kokkos::fence();
+      EXPECT_EQ(watch.peak(), 0) << how;
+      EXPECT_EQ(watch.inUse(), 0) << how;
+    }
+    size_t k = 0;
+    forEachField([&](auto field) {
+      EXPECT_EQ(decltype(field)::in(s.p, s.b, s.c).data(), where[k++]) << field.name << " " << how;
+    });
+    expectMoved(original, s, identity, kSorted, "through the scratch and back " + how);
+  }
+}
+
 TEST(StateTable, SortHoldsOneFieldTwiceAtMost) {
   States s = filled();
   long long state = 0, largest = 0, largestColumn = 0;

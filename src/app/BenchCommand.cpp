@@ -18,7 +18,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
+#include <set>
 #include <sstream>
 
 namespace icedem {
@@ -113,13 +115,13 @@ int benchMain(const BenchOptions &o, const char *argv0) {
         out << "label,backend,threads,batch,particles,bonds,steps,seconds,particle_steps_per_s,bond_steps_per_s,"
                "state_bytes_per_particle,device_bytes_per_particle,traffic_bytes_per_particle_step,effective_GB_per_s,"
                "us_per_step,kernel_us_per_step,ranks,held_bytes_per_particle,peak_bytes_per_particle,sorts,"
-               "state_precision\n";
+               "state_precision,rebuild_us,rebuild_kernel_us\n";
     }
     const std::string backend = Kokkos::DefaultExecutionSpace::name();
     const int threads = Kokkos::DefaultExecutionSpace::concurrency();
     if (writer)
-      std::printf("%-8s %5s %4s %10s %10s %8s %11s %11s %9s %9s %9s %8s\n", "backend", "ranks", "K", "particles",
-                  "bonds", "steps", "p-steps/s", "b-steps/s", "B/part", "peak B", "GB/s", "us/step");
+      std::printf("%-8s %5s %4s %10s %10s %8s %11s %11s %9s %9s %9s %8s %10s\n", "backend", "ranks", "K", "particles",
+                  "bonds", "steps", "p-steps/s", "b-steps/s", "B/part", "peak B", "GB/s", "us/step", "rebuild us");
     for (long long target : sizes) {
       // The HSVA sheet (D = 32 mm, hexagonal) of about target / batch particles, 3.5 : 2.8 like
       // the tank's, the cone 0.5 mm clear of its x+ edge and towed into it at 0.38 m/s.
@@ -159,7 +161,6 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       params.closingItems = closingItemsNamed(o.closing);
       params.fusedDrift = o.drift == "fused";
       params.forcesAhead = forcesAheadNamed(o.ahead);
-      params.pairsByTeam = pairsByTeamNamed(o.pairs);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
       // Every step with the next drift fused (where --drift allows it), and but for the last of
@@ -203,14 +204,43 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       sim.timers().enabled = true;
       for (int s = 0; s < timed; ++s)
         step(s + 1 == timed);
+      // Rebuilds happen now and then (when the particles have moved half the skin): their share is
+      // in the total, not per step; they are timed apart below.
+      const std::set<std::string> rebuildLabels = {"icedem::bounds", "icedem::cell_list", "icedem::sort_permute",
+                                                   "icedem::sort_by_cell", "icedem::contact_candidates"};
       std::ostringstream kernels;
       bool first = true;
       for (const auto &[label, secs] : sim.timers().seconds()) {
-        if (label == "icedem::sort_by_cell" || label == "icedem::contact_candidates")
-          continue; // rebuilds happen now and then: their share is in the total, not per step
+        if (rebuildLabels.count(label))
+          continue;
         kernels << (first ? "" : " ") << label.substr(8) << "=" << 1e6 * secs / timed;
         first = false;
       }
+      // A sort and contact-list rebuild as a run does them, timed over several in a row, with the
+      // parts the kernel timers see. On one rank only (on several a rebuild goes with a
+      // migration): NaN there.
+      const int rebuildsTimed = comm.size() == 1 ? 10 : 0;
+      const std::map<std::string, double> timersBefore = sim.timers().seconds();
+      Kokkos::fence();
+      const auto r0 = std::chrono::steady_clock::now();
+      for (int r = 0; r < rebuildsTimed; ++r)
+        sim.rebuildContacts(true);
+      Kokkos::fence();
+      const double rebuildUs =
+          rebuildsTimed > 0
+              ? 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count() / rebuildsTimed
+              : std::nan("");
+      std::ostringstream rebuildParts;
+      first = true;
+      for (const auto &[label, secs] : sim.timers().seconds()) {
+        if (!rebuildLabels.count(label) || rebuildsTimed == 0)
+          continue;
+        const auto was = timersBefore.find(label);
+        const double spent = secs - (was == timersBefore.end() ? 0.0 : was->second);
+        rebuildParts << (first ? "" : " ") << label.substr(8) << "=" << 1e6 * spent / rebuildsTimed;
+        first = false;
+      }
+      sim.timers().enabled = false;
       const double n = sim.particleCount();
       const double bonds = double(sim.intactBonds());
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
@@ -224,13 +254,15 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double heldB = comm.sum(heldBytes) / n, peakB = comm.sum(peakBytes) / n;
       if (!writer)
         continue;
-      std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.0f %9.1f %8.1f\n", backend.c_str(),
-                  comm.size(), o.batch, n, bonds, o.steps, pps, bps, deviceB, peakB, gbps, 1e6 * seconds / o.steps);
+      std::printf("%-8s %5d %4d %10.0f %10.0f %8d %11.3g %11.3g %9.0f %9.0f %9.1f %8.1f %10.1f\n", backend.c_str(),
+                  comm.size(), o.batch, n, bonds, o.steps, pps, bps, deviceB, peakB, gbps, 1e6 * seconds / o.steps,
+                  rebuildUs);
       std::fflush(stdout);
       out << csvQuoted(o.label) << "," << backend << "," << threads << "," << o.batch << "," << n << "," << bonds << ","
           << o.steps << "," << seconds << "," << pps << "," << bps << "," << stateB << "," << deviceB << "," << traffic
           << "," << gbps << "," << 1e6 * seconds / o.steps << "," << kernels.str() << "," << comm.size() << "," << heldB
-          << "," << peakB << "," << sorts << "," << kStatePrecision << "\n";
+          << "," << peakB << "," << sorts << "," << kStatePrecision << "," << rebuildUs << "," << rebuildParts.str()
+          << "\n";
       out.flush();
     }
   }

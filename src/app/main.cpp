@@ -72,12 +72,6 @@ int main(int argc, char **argv) {
                    "(the engine's choice: on with a GPU, off on a host backend), on or off (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
-  benchCmd
-      ->add_option("--pairs", bench.pairs,
-                   "who evaluates the fused kernel's touching pairs: auto (the engine's choice: own), own (each "
-                   "particle's thread) or team (shared among a team of 32 particles' threads; results identical)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"auto", "own", "team"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

@@ -120,10 +120,6 @@ void describeRun(RunConfig &r, Table &t) {
         "before the host has read the step's loads, so that the device works while the host moves the structure: "
         "the engine's choice (on with a GPU, off on a host backend), on or off (every choice gives the same result bit "
         "for bit)");
-  t.str("contact_pairs", r.contactPairs, {"auto", "own", "team"},
-        "who evaluates the touching pairs of the fused bond and contact kernel: the engine's choice (own), each "
-        "particle's own thread, or the threads of its team of 32 particles, shared among them (every choice gives "
-        "the same result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "

@@ -64,14 +64,6 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.closingItems = closingItemsNamed(c.run.closingKernel);
   p.fusedDrift = c.run.driftKernel == "fused";
   p.forcesAhead = forcesAheadNamed(c.run.forcesAhead);
-  p.pairsByTeam = pairsByTeamNamed(c.run.contactPairs);
-  if (p.pairsByTeam && resolveKernelItems(p.kernelItems) != KernelItems::Fused)
-    throw ConfigError(c.path +
-                      ": run.contact_pairs = \"team\" shares the touching pairs of the fused bond and "
-                      "contact kernel, which run.kernel_items = \"" +
-                      c.run.kernelItems +
-                      "\" does not run on this backend; allowed: run.kernel_items = \"fused\", or run.contact_pairs = "
-                      "\"own\" or \"auto\"");
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

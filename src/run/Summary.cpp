@@ -147,6 +147,14 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
     spheres.add("sphere" + std::to_string(k) + "_peak_contact_force_N", c.peakSphereForce[k]);
   const long long steps = c.done ? std::min(c.stepsDone, c.totalSteps) : sim.steps();
   const double dt = sim.params().dt;
+  // The kernels' forms the run took (none changes the result; they tell timings apart).
+  const SimParams &sp = sim.params();
+  const bool fused = sim.kernelItems() == KernelItems::Fused;
+  JsonObject kernels;
+  kernels.add("items", kernelItemsName(sim.kernelItems()))
+      .add("closing", closingItemsName(resolveClosingItems(sim.closingItems())))
+      .add("drift", sp.fusedDrift ? "fused" : "separate")
+      .add("forces_ahead", sp.forcesAhead && fused && comm.size() == 1);
   JsonObject summary;
   summary.add("status", status)
       .add("message", message)
@@ -171,6 +179,7 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
       .add("device_bytes_in_use", run.deviceBytesInUse)
       .add("walls", walls)
       .add("spheres", spheres)
+      .add("kernels", kernels)
       .add("kernel_seconds", run.kernels);
   if (!run.batchNames.empty())
     summary.add("batch_cases", run.batchNames).add("batch_particles", sim.particleCount());

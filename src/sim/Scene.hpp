@@ -87,12 +87,6 @@ struct SimParams {
   /// crossover measured on a GPU lies between 1e5 and 2e5 particles (docs/performance.md). No
   /// effect on results.
   int wallsInClosingBelow = 150000;
-  /// The fused bond and contact kernel over teams of 32 particles whose touching pairs the team's
-  /// threads share (TeamParticleForces), instead of one item a particle that evaluates its own: on
-  /// a small sheet, where every warp runs at once, a particle touching several others holds the
-  /// whole kernel (measured; docs/performance.md). Off by default: its overhead outweighed the gain
-  /// but on sheets with rubble. No effect on results.
-  bool pairsByTeam = false;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

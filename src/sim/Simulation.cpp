@@ -161,15 +161,7 @@ void Simulation::rebuildContacts(bool sort) {
   const int n = particles_.n;
   // Bounding box of the particles.
   double lo[3], hi[3];
-  auto x = particles_.x;
-  for (int d = 0; d < 3; ++d) {
-    Kokkos::parallel_reduce(
-        "icedem::bounds", RangePolicy(0, n), KOKKOS_LAMBDA(const int i, double &m) { m = x(i, d) < m ? x(i, d) : m; },
-        Kokkos::Min<double>(lo[d]));
-    Kokkos::parallel_reduce(
-        "icedem::bounds", RangePolicy(0, n), KOKKOS_LAMBDA(const int i, double &m) { m = x(i, d) > m ? x(i, d) : m; },
-        Kokkos::Max<double>(hi[d]));
-  }
+  timers_.time("icedem::bounds", [&] { particleBounds(particles_, lo, hi); });
   CellGrid grid;
   double size = 2.0 * rMax_ + params_.skin;
   for (int d = 0; d < 3; ++d)
@@ -201,12 +193,14 @@ void Simulation::rebuildContacts(bool sort) {
   grid.invSize = 1.0 / size;
 
   timers_.time("icedem::sort_by_cell", [&] {
-    buildCellList(particles_, grid, cells_);
+    timers_.time("icedem::cell_list", [&] { buildCellList(particles_, grid, cells_); });
     // On several ranks the owned particles must stay ahead of the ghosts: no sort (the order of
     // the particles changes no result, only the memory locality).
     if (sort && !distributed()) {
-      permuteParticles(particles_, bonds_, contacts_, cells_.order);
-      buildCellList(particles_, grid, cells_);
+      timers_.time("icedem::sort_permute", [&] {
+        permuteParticles(particles_, bonds_, contacts_, cells_.order, kSortBySlotAbove, &sortScratch_);
+      });
+      timers_.time("icedem::cell_list", [&] { cellListInItsOrder(cells_, n); });
       ++sorts_;
       lastSortStep_ = steps_;
     }
@@ -301,7 +295,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
           listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
-                                    wallItems, RebuildGuard{nullptr, 0.0, word}, params_.pairsByTeam);
+                                    wallItems, RebuildGuard{nullptr, 0.0, word});
       });
     } else {
       timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
@@ -355,7 +349,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     const RebuildGuard guard{word, half * half, nextWord};
     withContactLaw(params_.contactModel, [&](auto law) {
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
-                                  ListedWallForces<decltype(law)>{}, guard, params_.pairsByTeam);
+                                  ListedWallForces<decltype(law)>{}, guard);
     });
     forcesAhead_ = true;
     closed_.wait();
@@ -551,6 +545,7 @@ long long Simulation::stateBytes() const {
   add(wallList_.force);
   add(wallList_.torque);
   add(wallList_.reaction);
+  total += sortScratch_.bytes();
   return total;
 }
 

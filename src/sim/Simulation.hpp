@@ -164,7 +164,7 @@ public:
   void loadState(const CheckpointData &in, const std::string &prefix);
 
   /// Bytes of device memory held by the engine's arrays (particles, bonds, contact lists with
-  /// their spare, cell lists).
+  /// their spare, cell lists, the sort's scratch).
   long long stateBytes() const;
   /// Mean number of contact candidates per particle (the current Verlet list).
   double meanContactCandidates() const;
@@ -262,6 +262,7 @@ private:
   BondState bonds_;
   ContactState contacts_;
   CellList cells_;
+  SortScratch sortScratch_; ///< a small system's sorts gather through it and allocate nothing
   WallView walls_;
   int nWalls_ = 0;
   WallMotion motion_;
