@@ -42,7 +42,7 @@ KOKKOS_FORCEINLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
 /// bits: both hold the same state.
 KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateSlot(const ParticleState &ps, const BondState &bs, const BondLaw &law,
                                                    double dt, int i, int s, int j, bool iIsA) {
-  const BondPair pair = iIsA ? canonicalPair(ps, i, j) : canonicalPair(ps, j, i);
+  const BondPair pair = canonicalPair(ps, iIsA ? i : j, iIsA ? j : i); // one copy of the loads
   BondIncrement old;
   old.shear = load3(bs.shear, i, s);
   old.bending = load3(bs.bending, i, s);

@@ -93,8 +93,11 @@ KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactSt
   const bool iIsA = ps.id(i) < ps.id(j);
   bool touching = false;
   const Vec3 h = load3(cs.history, i, s);
-  const ContactForce r =
-      iIsA ? pairContact<Law>(ps, law, i, j, h, dt, touching) : pairContact<Law>(ps, law, j, i, h, dt, touching);
+  // The operands put in canonical order first, so that the law is evaluated by one copy of its
+  // code whichever end the particle is (two calls would inline it twice, and a warp whose lanes
+  // hold both kinds of end would run the two copies one after the other).
+  const int a = iIsA ? i : j, b = iIsA ? j : i;
+  const ContactForce r = pairContact<Law>(ps, law, a, b, h, dt, touching);
   // A pair apart gets a zero history (Vec3{}); where the slot holds those bits already, as it does
   // from the step after the pair parted, the store is left out: the slot keeps the same bits.
   if (touching || !positiveZero(h))
