@@ -87,26 +87,58 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
 /// from the pair's first candidate row on (a new pair starts at zero, a rebuild carries the zero
 /// by partner id) and is written only once the bond has broken, and bonds never form again; so
 /// the caller passes over a bonded pair's slot and nothing is stored.
+/// A slot's contact evaluated, nothing stored yet (SlotContact::evaluate, then store).
+struct SlotContact {
+  ContactForce r;
+  Vec3 h; ///< the slot's history before
+  bool iIsA = false, touching = false;
+
+  template <class Law>
+  KOKKOS_INLINE_FUNCTION static SlotContact evaluate(const ParticleState &ps, const ContactState &cs,
+                                                     const ContactLaw &law, double dt, int i, int s, int j) {
+    SlotContact c;
+    c.iIsA = ps.id(i) < ps.id(j);
+    c.h = load3(cs.history, i, s);
+    // The operands put in canonical order first, so that the law is evaluated by one copy of its
+    // code whichever end the particle is (two calls would inline it twice, and a warp whose lanes
+    // hold both kinds of end would run the two copies one after the other).
+    const int a = c.iIsA ? i : j, b = c.iIsA ? j : i;
+    c.r = pairContact<Law>(ps, law, a, b, c.h, dt, c.touching);
+    return c;
+  }
+  /// Stores the slot's new history. A pair apart gets a zero history (Vec3{}); where the slot
+  /// holds those bits already, as it does from the step after the pair parted, the store is left
+  /// out: the slot keeps the same bits.
+  KOKKOS_INLINE_FUNCTION void storeHistory(const ContactState &cs, int i, int s) const {
+    if (touching || !positiveZero(h))
+      store3(cs.history, i, s, r.history);
+  }
+  /// The force and torque on i of a touching pair.
+  KOKKOS_INLINE_FUNCTION Vec3 forceOnI() const {
+    return iIsA ? r.forceOnA : -r.forceOnA; // the exact negation: adding it is subtracting forceOnA
+  }
+  KOKKOS_INLINE_FUNCTION Vec3 torqueOnI() const { return iIsA ? r.torqueOnA : r.torqueOnB; }
+};
+
 template <class Law>
 KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactState &cs, const ContactLaw &law,
                                         double dt, int i, int s, int j, Vec3 &f, Vec3 &t) {
-  const bool iIsA = ps.id(i) < ps.id(j);
-  bool touching = false;
-  const Vec3 h = load3(cs.history, i, s);
-  // The operands put in canonical order first, so that the law is evaluated by one copy of its
-  // code whichever end the particle is (two calls would inline it twice, and a warp whose lanes
-  // hold both kinds of end would run the two copies one after the other).
-  const int a = iIsA ? i : j, b = iIsA ? j : i;
-  const ContactForce r = pairContact<Law>(ps, law, a, b, h, dt, touching);
-  // A pair apart gets a zero history (Vec3{}); where the slot holds those bits already, as it does
-  // from the step after the pair parted, the store is left out: the slot keeps the same bits.
-  if (touching || !positiveZero(h))
-    store3(cs.history, i, s, r.history);
-  if (!touching)
+  const SlotContact c = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s, j);
+  c.storeHistory(cs, i, s);
+  if (!c.touching)
     return false;
-  f = iIsA ? r.forceOnA : -r.forceOnA; // the exact negation: adding it is subtracting forceOnA
-  t = iIsA ? r.torqueOnA : r.torqueOnB;
+  f = c.forceOnI();
+  t = c.torqueOnI();
   return true;
+}
+
+/// \brief The lowest set bit of m != 0.
+KOKKOS_INLINE_FUNCTION int lowestSetBit(unsigned m) {
+#if defined(__CUDA_ARCH__)
+  return __ffs(int(m)) - 1;
+#else
+  return __builtin_ctz(m);
+#endif
 }
 
 /// \brief The candidate slots that a screening pass looks at first: a particle's first 32.
@@ -201,9 +233,41 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
     // and the second evaluates the marked slots in slot order.
     const int screened = Screened ? (count < kScreenedSlots ? count : kScreenedSlots) : 0;
     const unsigned work = Screened ? slotsWithWork(ps, bs, cs, bonds, i, screened) : 0u;
-    for (int s = 0; s < count; ++s) {
+    if constexpr (Screened) {
+      // The marked slots two at a time: both evaluated before either stores (they read no
+      // history but their own), so that their chains of loads and arithmetic overlap, then stored
+      // and added in slot order: the sums of one at a time.
+      unsigned left = work;
+      while (left != 0u) {
+        const int s1 = lowestSetBit(left);
+        left &= left - 1u;
+        const SlotContact c1 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s1, cs.partner(i, s1));
+        if (left == 0u) {
+          c1.storeHistory(cs, i, s1);
+          if (c1.touching) {
+            f += c1.forceOnI();
+            t += c1.torqueOnI();
+          }
+          break;
+        }
+        const int s2 = lowestSetBit(left);
+        left &= left - 1u;
+        const SlotContact c2 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s2, cs.partner(i, s2));
+        c1.storeHistory(cs, i, s1);
+        c2.storeHistory(cs, i, s2);
+        if (c1.touching) {
+          f += c1.forceOnI();
+          t += c1.torqueOnI();
+        }
+        if (c2.touching) {
+          f += c2.forceOnI();
+          t += c2.torqueOnI();
+        }
+      }
+    }
+    for (int s = screened; s < count; ++s) {
       const int j = cs.partner(i, s);
-      if (s < screened ? ((work >> s) & 1u) == 0u : bonds.intactBondTo(bs, i, j))
+      if (bonds.intactBondTo(bs, i, j))
         continue;
       Vec3 fc, tc;
       if (slotContact<Law>(ps, cs, law, dt, i, s, j, fc, tc)) {
