@@ -245,7 +245,9 @@ struct SortScratch {
 /// held twice, so the sort needs the state plus its largest field, not two copies of the state.
 /// A field of slots larger than `bySlotAbove` bytes is sorted in place, one slot at a time
 /// through a scratch column of one slot (two kernels a slot instead of one a field): the sort
-/// then needs one slot beside the state, not a field.
+/// then needs one slot beside the state, not a field. With `scratch` (SortScratch), a gather or a
+/// column that fits its limit goes through its buffer instead and is copied back in place, and a
+/// scratch field is filled again where it is: nothing is allocated.
 template <class State>
 void permuteState(State &st, int n, const IntView &order, const IntView &inverse, long long bySlotAbove,
                   SortScratch *scratch) {
