@@ -81,13 +81,8 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
   return evaluateContact<Law>(law, ra, rb, ma * mb / (ma + mb), n, overlap, vRel, h, dt, la, lb, spin);
 }
 
-/// \brief The contact of particle i with the candidate j in its slot s, a pair without an intact
-/// bond (device code): writes the slot's new tangential history and, when the pair touches, the
-/// force and torque on i (true). A bonded pair has no contact history: its slot's history is zero
-/// from the pair's first candidate row on (a new pair starts at zero, a rebuild carries the zero
-/// by partner id) and is written only once the bond has broken, and bonds never form again; so
-/// the caller passes over a bonded pair's slot and nothing is stored.
-/// A slot's contact evaluated, nothing stored yet (SlotContact::evaluate, then store).
+/// \brief A slot's contact evaluated, nothing stored yet (SlotContact::evaluate, then
+/// storeHistory, or storeAndAdd).
 struct SlotContact {
   ContactForce r;
   Vec3 h; ///< the slot's history before
@@ -118,8 +113,22 @@ struct SlotContact {
     return iIsA ? r.forceOnA : -r.forceOnA; // the exact negation: adding it is subtracting forceOnA
   }
   KOKKOS_INLINE_FUNCTION Vec3 torqueOnI() const { return iIsA ? r.torqueOnA : r.torqueOnB; }
+  /// Stores the slot's new history and, where the pair touches, adds its force and torque on i.
+  KOKKOS_INLINE_FUNCTION void storeAndAdd(const ContactState &cs, int i, int s, Vec3 &f, Vec3 &t) const {
+    storeHistory(cs, i, s);
+    if (touching) {
+      f += forceOnI();
+      t += torqueOnI();
+    }
+  }
 };
 
+/// \brief The contact of particle i with the candidate j in its slot s, a pair without an intact
+/// bond (device code): writes the slot's new tangential history and, when the pair touches, the
+/// force and torque on i (true). A bonded pair has no contact history: its slot's history is zero
+/// from the pair's first candidate row on (a new pair starts at zero, a rebuild carries the zero
+/// by partner id) and is written only once the bond has broken, and bonds never form again; so
+/// the caller passes over a bonded pair's slot and nothing is stored.
 template <class Law>
 KOKKOS_INLINE_FUNCTION bool slotContact(const ParticleState &ps, const ContactState &cs, const ContactLaw &law,
                                         double dt, int i, int s, int j, Vec3 &f, Vec3 &t) {
@@ -243,26 +252,14 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
         left &= left - 1u;
         const SlotContact c1 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s1, cs.partner(i, s1));
         if (left == 0u) {
-          c1.storeHistory(cs, i, s1);
-          if (c1.touching) {
-            f += c1.forceOnI();
-            t += c1.torqueOnI();
-          }
+          c1.storeAndAdd(cs, i, s1, f, t);
           break;
         }
         const int s2 = lowestSetBit(left);
         left &= left - 1u;
         const SlotContact c2 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s2, cs.partner(i, s2));
-        c1.storeHistory(cs, i, s1);
-        c2.storeHistory(cs, i, s2);
-        if (c1.touching) {
-          f += c1.forceOnI();
-          t += c1.torqueOnI();
-        }
-        if (c2.touching) {
-          f += c2.forceOnI();
-          t += c2.torqueOnI();
-        }
+        c1.storeAndAdd(cs, i, s1, f, t);
+        c2.storeAndAdd(cs, i, s2, f, t);
       }
     }
     for (int s = screened; s < count; ++s) {

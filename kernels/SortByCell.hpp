@@ -61,11 +61,7 @@ namespace icedem {
 struct ParticleBounds {
   Vec3View x;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Bounds &b) const {
-    for (int d = 0; d < 3; ++d) {
-      const double c = x(i, d);
-      b.lo[d] = c < b.lo[d] ? c : b.lo[d];
-      b.hi[d] = c > b.hi[d] ? c : b.hi[d];
-    }
+    b += Bounds{{x(i, 0), x(i, 1), x(i, 2)}, {x(i, 0), x(i, 1), x(i, 2)}};
   }
 };
 

@@ -62,22 +62,20 @@ inline KernelItems resolveKernelItems(KernelItems items) {
   return items == KernelItems::Auto ? kernelItemsFor() : items;
 }
 
-/// \brief The items named "auto", "particle", "slot" or "fused" (as run.kernel_items and
-/// `icedem bench --items` spell them; the case file and the command line check the name).
+/// \brief The names of the items in the enum's order, as run.kernel_items and `icedem bench
+/// --items` spell them.
+constexpr const char *kKernelItemsNames[] = {"auto", "particle", "slot", "fused"};
+
+/// \brief The items of a name (the case file and the command line check it; another is Auto).
 inline KernelItems kernelItemsNamed(const std::string &name) {
-  return name == "particle" ? KernelItems::Particle
-         : name == "slot"   ? KernelItems::Slot
-         : name == "fused"  ? KernelItems::Fused
-                            : KernelItems::Auto;
+  for (int k = 0; k < 4; ++k)
+    if (name == kKernelItemsNames[k])
+      return KernelItems(k);
+  return KernelItems::Auto;
 }
 
-/// \brief The name of resolved items, as run.kernel_items spells it (for the summary).
-inline const char *kernelItemsName(KernelItems items) {
-  return items == KernelItems::Particle ? "particle"
-         : items == KernelItems::Slot   ? "slot"
-         : items == KernelItems::Fused  ? "fused"
-                                        : "auto";
-}
+/// \brief The name of the items (the summary names the resolved ones).
+inline const char *kernelItemsName(KernelItems items) { return kKernelItemsNames[int(items)]; }
 
 /// \brief How the closing kernel (walls, water, second half kick) gathers its sums: the wall
 /// forces in fixed point and the largest displacement. Every form gives the same integers, so the
@@ -106,22 +104,20 @@ inline ClosingItems resolveClosingItems(ClosingItems items) {
   return items == ClosingItems::Auto ? closingItemsFor() : items;
 }
 
-/// \brief The passes named "auto", "reduce", "reduce_teams" or "wall_list" (as run.closing_kernel and
-/// `icedem bench --closing` spell them; the case file and the command line check the name).
+/// \brief The names of the passes in the enum's order, as run.closing_kernel and `icedem bench
+/// --closing` spell them.
+constexpr const char *kClosingItemsNames[] = {"auto", "reduce", "reduce_teams", "wall_list"};
+
+/// \brief The passes of a name (the case file and the command line check it; another is Auto).
 inline ClosingItems closingItemsNamed(const std::string &name) {
-  return name == "reduce"         ? ClosingItems::Reduce
-         : name == "reduce_teams" ? ClosingItems::ReduceTeams
-         : name == "wall_list"    ? ClosingItems::WallList
-                                  : ClosingItems::Auto;
+  for (int k = 0; k < 4; ++k)
+    if (name == kClosingItemsNames[k])
+      return ClosingItems(k);
+  return ClosingItems::Auto;
 }
 
-/// \brief The name of resolved passes, as run.closing_kernel spells it (for the summary).
-inline const char *closingItemsName(ClosingItems items) {
-  return items == ClosingItems::Reduce        ? "reduce"
-         : items == ClosingItems::ReduceTeams ? "reduce_teams"
-         : items == ClosingItems::WallList    ? "wall_list"
-                                              : "auto";
-}
+/// \brief The name of the passes (the summary names the resolved ones).
+inline const char *closingItemsName(ClosingItems items) { return kClosingItemsNames[int(items)]; }
 
 /// \brief Whether the next step's bonds and contacts are launched ahead (SimParams::forcesAhead),
 /// by the name run.forces_ahead and `icedem bench --ahead` give: "on", "off", or "auto", the
