@@ -37,16 +37,20 @@ KOKKOS_FORCEINLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
   return -1;
 }
 
-/// \brief The bond in slot s of particle i's row (partner j), evaluated from that row's state with
-/// its operands in canonical order (iIsA: i has the lower id). Either row of a bond gives the same
-/// bits: both hold the same state.
+/// \brief The bond in slot s of particle i's row (partner j), evaluated from the state in slot q
+/// of particle r's row (by default i's own) with its operands in canonical order (iIsA: i has the
+/// lower id). Either row of a bond gives the same bits where both hold the same state.
 KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateSlot(const ParticleState &ps, const BondState &bs, const BondLaw &law,
-                                                   double dt, int i, int s, int j, bool iIsA) {
+                                                   double dt, int i, int s, int j, bool iIsA, int r = -1, int q = -1) {
   const BondPair pair = canonicalPair(ps, iIsA ? i : j, iIsA ? j : i); // one copy of the loads
+  if (r < 0) {
+    r = i;
+    q = s;
+  }
   BondIncrement old;
-  old.shear = load3(bs.shear, i, s);
-  old.bending = load3(bs.bending, i, s);
-  old.twist = bs.twist(i, s);
+  old.shear = load3(bs.shear, r, q);
+  old.bending = load3(bs.bending, r, q);
+  old.twist = bs.twist(r, q);
   return evaluateBond(law, pair, bs.restLength(i, s), old, dt);
 }
 
@@ -99,30 +103,149 @@ struct BondSlotKernel {
   }
 };
 
-/// \brief Particle i's intact bonds, each evaluated from i's own row, summed into f and t in slot
+/// \brief A mirror slot that names none: the bond's partner is a ghost, or its rows were not
+/// paired (BondState::mirror's empty value).
+constexpr unsigned char kNoMirror = 255;
+
+/// \brief How the fused kernel reads and writes the incremental state of a bond between two owned
+/// particles, whose two rows hold it twice. Own: each end reads its own row and writes its new
+/// state there (both rows hold the current state before and after). The two turns read one row,
+/// which both ends read and neither writes, and write the other, which only its own particle
+/// writes: LowerToHigher reads the row of the lower-id end and writes the higher-id end's,
+/// HigherToLower the other way round. Taken in turn, each bond's state is read once and written
+/// once a step instead of twice each, and the row a step reads holds the current state: after a
+/// LowerToHigher step the higher-id rows do, after a HigherToLower step the lower-id rows
+/// (BondRowsCurrent, settleBondRows). A bond to a ghost, or a row without mirror slots, is always
+/// Own.
+enum class BondTurn : int { Own = 0, LowerToHigher = 1, HigherToLower = 2 };
+
+/// \brief Which rows of the bonds between owned particles hold the current incremental state.
+enum class BondRowsCurrent : int { Both = 0, Lower = 1, Higher = 2 };
+
+/// \brief Whether particle i (iIsA: the lower id of the pair) reads its bond's state from its
+/// partner's row and writes its own row in the turn t; otherwise it reads its own row, and writes
+/// it only where t is Own.
+KOKKOS_FORCEINLINE_FUNCTION bool readsPartnerRow(BondTurn t, bool iIsA) {
+  return t == BondTurn::LowerToHigher ? !iIsA : t == BondTurn::HigherToLower ? iIsA : false;
+}
+
+/// \brief One intact bond of particle i's row evaluated from that row, or from its partner's in a
+/// turn (ownSideBondForces), nothing stored yet.
+struct OwnSideBond {
+  BondForce r;
+  int s = 0;
+  int j = 0;
+  int m = -1; ///< the partner's slot the state was read from (-1: i's own)
+  bool iIsA = false;
+  bool writes = true; ///< the new state goes into i's row
+
+  KOKKOS_FORCEINLINE_FUNCTION static OwnSideBond evaluate(const ParticleState &ps, const BondState &bs,
+                                                          const BondLaw &law, double dt, int i, int s, BondTurn turn) {
+    OwnSideBond b;
+    b.s = s;
+    b.j = bs.partner(i, s);
+    b.iIsA = ps.id(i) < ps.id(b.j);
+    const unsigned char mirror = turn == BondTurn::Own ? kNoMirror : bs.mirror(i, s);
+    const BondTurn t = mirror == kNoMirror ? BondTurn::Own : turn;
+    const bool fromPartner = readsPartnerRow(t, b.iIsA);
+    b.m = fromPartner ? int(mirror) : -1;
+    b.writes = t == BondTurn::Own || fromPartner;
+    b.r = evaluateSlot(ps, bs, law, dt, i, s, b.j, b.iIsA, fromPartner ? b.j : i, fromPartner ? b.m : s);
+    return b;
+  }
+  /// A broken bond is marked so in i's row (and a row written in a turn takes the state it was
+  /// evaluated from: both rows of a broken bond keep its last state, as evaluating from both ends
+  /// leaves them); an intact one stores its new state where i writes and adds its force and
+  /// torque on i.
+  KOKKOS_FORCEINLINE_FUNCTION void storeAndAdd(const BondState &bs, int i, Vec3 &f, Vec3 &t) const {
+    if (r.broken) {
+      bs.intact(i, s) = 0;
+      if (m >= 0) {
+        store3(bs.shear, i, s, load3(bs.shear, j, m));
+        store3(bs.bending, i, s, load3(bs.bending, j, m));
+        bs.twist(i, s) = bs.twist(j, m);
+      }
+      return;
+    }
+    if (writes)
+      storeSlotState(bs, i, s, r.state);
+    f += iIsA ? r.forceOnA : -r.forceOnA;
+    t += iIsA ? r.torqueOnA : r.torqueOnB;
+  }
+};
+
+/// \brief Particle i's intact bonds, each evaluated from i's own side, summed into f and t in slot
 /// order (device code, KernelItems::Fused). A bond is then evaluated from both of its ends, each
 /// end writing only its own row: the two evaluations take the same operands in the same order
 /// from the same state, so they agree bit for bit on the new state and the break, and the sum is
 /// the one gatherBondForces makes of the rows that one evaluation writes. Nothing is written to
-/// the rows' force and torque.
+/// the rows' force and torque. Turns (a kernel of its own, BondTurn): both ends read the state
+/// from the same row and one of them writes the other.
+template <bool Turns = false>
 KOKKOS_INLINE_FUNCTION void ownSideBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law,
-                                              double dt, int i, Vec3 &f, Vec3 &t) {
+                                              double dt, int i, Vec3 &f, Vec3 &t, BondTurn turn = BondTurn::Own) {
   for (int s = 0; s < bs.capacity; ++s) {
     const int j = bs.partner(i, s);
     if (j < 0)
       break;
     if (!bs.intact(i, s))
       continue;
-    const bool iIsA = ps.id(i) < ps.id(j);
-    const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
-    if (r.broken) {
-      bs.intact(i, s) = 0;
-      continue;
+    if constexpr (Turns) {
+      OwnSideBond::evaluate(ps, bs, law, dt, i, s, turn).storeAndAdd(bs, i, f, t);
+    } else { // each end on its own row: none of the turn's loads and tests
+      const bool iIsA = ps.id(i) < ps.id(j);
+      const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
+      if (r.broken) {
+        bs.intact(i, s) = 0;
+        continue;
+      }
+      storeSlotState(bs, i, s, r.state);
+      f += iIsA ? r.forceOnA : -r.forceOnA;
+      t += iIsA ? r.torqueOnA : r.torqueOnB;
     }
-    storeSlotState(bs, i, s, r.state);
-    f += iIsA ? r.forceOnA : -r.forceOnA;
-    t += iIsA ? r.torqueOnA : r.torqueOnB;
   }
+}
+
+/// \brief Each bond slot's slot in its partner's row (kernel "icedem::bond_mirrors"), kNoMirror
+/// where the partner is a ghost or its row does not hold the bond.
+inline void computeBondMirrors(const ParticleState &ps, const BondState &bs) {
+  const int cap = bs.capacity, nOwned = ps.nOwned;
+  Kokkos::parallel_for(
+      "icedem::bond_mirrors", RangePolicy(0, nOwned), KOKKOS_LAMBDA(const int i) {
+        for (int s = 0; s < cap; ++s) {
+          const int j = bs.partner(i, s);
+          const int m = j >= 0 && j < nOwned ? mirrorSlot(bs, j, i) : -1;
+          bs.mirror(i, s) = m >= 0 && m < int(kNoMirror) ? (unsigned char)m : kNoMirror;
+        }
+      });
+}
+
+/// \brief Copies the current incremental state of every intact bond between owned particles into
+/// its other row (kernel "icedem::bond_rows"), so that both rows hold it again (`current`: the
+/// rows that do now). Each particle writes only its own rows and reads only rows that hold the
+/// current state, which nobody writes.
+inline void settleBondRows(const ParticleState &ps, const BondState &bs, BondRowsCurrent current) {
+  if (current == BondRowsCurrent::Both)
+    return;
+  const int cap = bs.capacity;
+  const bool lowerCurrent = current == BondRowsCurrent::Lower;
+  Kokkos::parallel_for(
+      "icedem::bond_rows", RangePolicy(0, ps.nOwned), KOKKOS_LAMBDA(const int i) {
+        for (int s = 0; s < cap; ++s) {
+          const int j = bs.partner(i, s);
+          if (j < 0)
+            break;
+          const unsigned char m = bs.mirror(i, s);
+          if (m == kNoMirror || !bs.intact(i, s))
+            continue;
+          const bool iIsA = ps.id(i) < ps.id(j);
+          if (iIsA == lowerCurrent)
+            continue; // this row is a current one
+          store3(bs.shear, i, s, load3(bs.shear, j, m));
+          store3(bs.bending, i, s, load3(bs.bending, j, m));
+          bs.twist(i, s) = bs.twist(j, m);
+        }
+      });
 }
 
 /// \brief Evaluates every intact bond once, from its lower-id particle (kernel "icedem::bonds"):

@@ -96,8 +96,10 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
     f += fw;
     t += tw;
   }
-  store3(ps.f, i, f);
-  store3(ps.t, i, t);
+  if (s.storeForces) {
+    store3(ps.f, i, f);
+    store3(ps.t, i, t);
+  }
 
   // Second half kick, then the position the next drift gives (the same arithmetic as
   // integrateDrift), for the rebuild test of the next step; with s.drift, that drift itself.

@@ -203,15 +203,16 @@ struct RebuildGuard {
 /// items past the owned particles are the wall list's entries (ListedWallForces). Screened, a
 /// first pass over the first 32 candidate slots stores nothing and marks the slots with work, and
 /// the second evaluates those; the same bits as evaluating every slot.
-template <class Law, bool Fused, bool Screened = kScreenCandidates> struct ParticleForces {
+template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns = false> struct ParticleForces {
   ParticleState ps;
   BondState bs;
   ContactState cs;
   BondLaw bondLaw;
   ContactLaw law;
   double dt;
-  ListedWallForces<Law> walls; ///< Fused: the wall list's entries, items nOwned on
-  RebuildGuard guard;          ///< Fused: nothing is done where a rebuild is due
+  ListedWallForces<Law> walls;   ///< Fused: the wall list's entries, items nOwned on
+  RebuildGuard guard;            ///< Fused: nothing is done where a rebuild is due
+  BondTurn turn = BondTurn::Own; ///< Fused with Turns: how the bond rows' state is read and written
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if constexpr (Fused) {
@@ -233,7 +234,7 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates> struct Parti
       return;
     }
     if constexpr (Fused)
-      ownSideBondForces(ps, bs, bondLaw, dt, i, fb, tb);
+      ownSideBondForces<Turns>(ps, bs, bondLaw, dt, i, fb, tb, turn);
     else
       gatherBondForces(bs, i, fb, tb);
     const int count = cs.count(i) < cs.capacity ? cs.count(i) : cs.capacity;
@@ -299,14 +300,21 @@ void computeContactForces(Law, const ParticleState &ps, const BondState &bs, con
 /// wall list's entries, beside the particles and independent of them (they read positions,
 /// velocities and wall histories, which the bond and contact items do not write). With an active
 /// `guard` (launched ahead of the host's rebuild decision), no item does anything where a rebuild
-/// is due.
+/// is due. `turn`: how the bond rows' state is read and written (BondTurn).
 template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                  const BondLaw &bondLaw, const ContactLaw &law, double dt,
-                                 const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {}) {
+                                 const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {},
+                                 BondTurn turn = BondTurn::Own) {
   const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
-  Kokkos::parallel_for("icedem::bonds_contacts", RangePolicy(0, ps.nOwned + entries),
-                       ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard});
+  const RangePolicy items(0, ps.nOwned + entries);
+  if (turn == BondTurn::Own) // a kernel without the turn's code: it would lengthen a small sheet's chains
+    Kokkos::parallel_for("icedem::bonds_contacts", items,
+                         ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard});
+  else
+    Kokkos::parallel_for(
+        "icedem::bonds_contacts", items,
+        ParticleForces<Law, true, kScreenCandidates, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, turn});
 }
 
 } // namespace icedem

@@ -70,6 +70,7 @@ enum class Slots { None, Bond, Contact, Wall };
 #define ICEDEM_BOND_FIELDS(F)                                                                                          \
   F(partner, "bond_partner", int **, Bond, -1, kRowState | kIndex) /* partner index, -1 for an empty slot */           \
   F(intact, "bond_intact", unsigned char **, Bond, 0, kRowState)   /* 1 while the bond holds */                        \
+  F(mirror, "bond_mirror", unsigned char **, Bond, 255, kSorted) /* the bond's slot in its partner's row (BondTurn) */ \
   F(restLength, "bond_rest_length", double **, Bond, 0, kRowState)                                                     \
   F(shear, "bond_shear", StateReal **[3], Bond, 0, kRowState)                                                          \
   F(bending, "bond_bending", StateReal **[3], Bond, 0, kRowState)                                                      \

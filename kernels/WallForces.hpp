@@ -43,6 +43,10 @@ struct ClosingSettings {
   /// displacement's bits there: the copy a kernel launched ahead tests (RebuildGuard), read from
   /// the device's own memory rather than across the bus from the host-readable sums.
   long long *displacementCopy = nullptr;
+  /// false: the particles' total force and torque are not written back to f and t, which keep the
+  /// bond and contact forces (a step after which nothing reads the state, whose next step's bond
+  /// and contact kernel writes them again first); the kick and drift use the totals all the same.
+  bool storeForces = true;
 };
 
 /// \brief Newtons in fixed point (units of kForceQuantum), for the wall-force sums.

@@ -30,6 +30,7 @@ Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto, 
   p.kernelItems = items;
   p.forcesAhead = forcesAhead;
   p.skin *= skinScale;
+  p.bondTurnsFrom = 0; // the fused engine's bond rows in turn at this size on every backend
   return Simulation(p, s);
 }
 
@@ -124,6 +125,34 @@ TEST(Determinism, KernelItemsChangeNothing) {
   EXPECT_GT(fused.sorts(), 1);
   EXPECT_EQ(byParticle.stateBytes() - fused.stateBytes(),
             (long long)byParticle.particleCount() * byParticle.bondCapacity() * 48);
+}
+
+TEST(Determinism, BondRowsInTurnSettleEitherWay) {
+  // The fused engine's bond rows in turn (BondTurn): after an odd and an even number of steps the
+  // current state lies in the higher-id rows and in the lower-id rows; either way the step that
+  // ends the run copies it into the other rows, so that every bond array equals the bond kernel's
+  // (both rows written by each evaluation) bit for bit. Bonds break within these steps, and the
+  // run is refused a checkpoint while one row of each bond holds the state.
+  for (const int steps : {1101, 1100}) {
+    Simulation byParticle = defaultCase(20, KernelItems::Particle), fused = defaultCase(20, KernelItems::Fused);
+    const long long bondsBefore = byParticle.intactBonds();
+    byParticle.advance(steps);
+    fused.advance(steps);
+    EXPECT_LT(fused.intactBonds(), bondsBefore) << steps;
+    CheckpointData cp, cf;
+    byParticle.saveState(cp, "engine");
+    fused.saveState(cf, "engine");
+    for (const char *name :
+         {"engine/x", "engine/v", "engine/w", "engine/bond_shear", "engine/bond_bending", "engine/bond_twist"})
+      EXPECT_TRUE(bitEqual(cp.d(name), cf.d(name))) << name << " after " << steps << " steps";
+    EXPECT_TRUE(bitEqual(cp.b("engine/bond_intact"), cf.b("engine/bond_intact"))) << steps;
+    fused.step(false, true); // nothing is launched ahead on a host backend, but the rows are in a turn
+    CheckpointData again;
+    EXPECT_THROW(fused.saveState(again, "engine"), std::logic_error);
+    EXPECT_THROW(fused.potentialEnergy(), std::logic_error);
+    fused.step(false, false);
+    EXPECT_NO_THROW(fused.saveState(again, "engine"));
+  }
 }
 
 TEST(Determinism, ThreadCountChangesNothing) {

@@ -43,19 +43,24 @@ std::string csvQuoted(const std::string &text) {
 /// lower-id particle: half the intact rows) and writes its state and its force and torque into
 /// both rows; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row is
 /// evaluated from its own particle and writes only its own state, and no bond forces go through
-/// memory. A candidate without an intact bond reads its history, and writes it only while it
+/// memory; in turns (`turns`, one rank: BondTurn) both ends read the state from one row and one
+/// of them writes the other, so a bond's state is read and written once a step, and each slot
+/// reads its mirror slot. A candidate without an intact bond reads its history, and writes it only while it
 /// touches (`touching`: the mean number of such candidates a particle; one apart keeps its zero).
 /// With the wall list (ClosingItems::WallList) a particle reads its list entry instead of its wall
-/// histories; the listed particles' wall work is left out (a small fraction of a sheet).
+/// histories; the listed particles' wall work is left out (a small fraction of a sheet). With the
+/// next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back.
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, double touching,
-                               int walls, bool fused, ClosingItems closingForm, bool fusedDrift) {
+                               int walls, bool fused, bool turns, ClosingItems closingForm, bool fusedDrift,
+                               bool ahead) {
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R; // shear, bending, twist
   // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
   const double drift = fusedDrift ? 24 : 5 * 24 + 2 * 8 + 4 + 3 * 24; // x v w f t m I flags; x v w
   const double own = 3 * 24 + 3 * 8 + 4;                              // own x v w r m I id
   const double rows = bondSlots * (4 + 1);                            // partner, intact of every slot
-  const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + 2 * bondState) // rest length, state r+w
+  const double turn = turns ? 1 + bondState : 2 * bondState; // per slot: mirror, half a read and a write; or both
+  const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + turn) // rest length, state
                              : own + rows +
                                    0.5 * intactBondsPerParticle *
                                        (8 + bondState   // rest length, state read
@@ -67,7 +72,7 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                           + (fused ? 0.0 : rows + intactBondsPerParticle * 48) // the rows' force and torque
                           + 2 * 24;                                            // f t
   const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
-  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + 4 * 24 + wallState; // state, xRef; f t v w; walls
+  const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + (ahead ? 2 : 4) * 24 + wallState;    // state, xRef; (f t) v w
   return drift + bonds + contacts + closing;
 }
 
@@ -246,7 +251,10 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
       const double traffic = trafficBytesPerParticle(
           sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), sim.meanTouchingCandidates(), o.batch,
-          sim.kernelItems() == KernelItems::Fused, resolveClosingItems(sim.closingItems()), params.fusedDrift);
+          sim.kernelItems() == KernelItems::Fused,
+          sim.kernelItems() == KernelItems::Fused && comm.size() == 1 && n >= params.bondTurnsFrom,
+          resolveClosingItems(sim.closingItems()), params.fusedDrift,
+          params.forcesAhead && sim.kernelItems() == KernelItems::Fused && comm.size() == 1 && params.fusedDrift);
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -87,6 +87,12 @@ struct SimParams {
   /// crossover measured on a GPU lies between 1e5 and 2e5 particles (docs/performance.md). No
   /// effect on results.
   int wallsInClosingBelow = 150000;
+  /// The fused kernel takes the bond rows in turn (BondTurn: each bond's state read once and
+  /// written once a step) from this many owned particles on, and keeps each end on its own row
+  /// below. On a GPU the crossover measured lies between 1e4 and 1e5 particles (the turn's loads
+  /// lengthen a small sheet's chains; docs/performance.md); a host backend, whose default is the
+  /// bond kernel, takes turns at every size. No effect on results.
+  int bondTurnsFrom = kDeviceMemory ? 50000 : 0;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

@@ -150,6 +150,7 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
     Kokkos::deep_copy(bonds_.partner, partner);
     Kokkos::deep_copy(bonds_.intact, intact);
     Kokkos::deep_copy(bonds_.restLength, rest);
+    computeBondMirrors(particles_, bonds_);
     contacts_.allocate(n, params_.contactCapacity, nWalls_);
   }
   rebuildContacts(params_.sortInterval > 0);
@@ -295,9 +296,10 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
           listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
-                                    wallItems, RebuildGuard{nullptr, 0.0, word});
+                                    wallItems, RebuildGuard{nullptr, 0.0, word}, takeBondTurn());
       });
     } else {
+      settleBonds(); // the bond kernel reads and writes both rows
       timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
       timers_.time("icedem::contacts",
                    [&] { computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt); });
@@ -321,6 +323,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   TeamSums teamSums;
   if (launchAhead) {
     s.displacementCopy = word;
+    s.storeForces = false; // the kernel launched ahead writes f and t before anything reads them
     if (nWalls_ == 1 || nWalls_ == 4)
       teamSums = TeamSums{closingTeamRows_.data(), word};
   }
@@ -347,9 +350,11 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     closed_.record();
     const double half = 0.5 * params_.skin;
     const RebuildGuard guard{word, half * half, nextWord};
+    bondRowsBeforeAhead_ = bondRows_;
+    const BondTurn turn = takeBondTurn();
     withContactLaw(params_.contactModel, [&](auto law) {
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
-                                  ListedWallForces<decltype(law)>{}, guard);
+                                  ListedWallForces<decltype(law)>{}, guard, turn);
     });
     forcesAhead_ = true;
     closed_.wait();
@@ -364,10 +369,34 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   for (int c = 0; c < 3 * nWalls_; ++c)
     wallForce_[c] = double(packed[c]) * kForceQuantum;
   nextDisplacement2_ = bitsDouble(packed[3 * nWalls_]);
+  // The state is read after this step: both rows of every bond hold it again.
+  if (!forcesAhead)
+    settleBonds();
+}
+
+BondTurn Simulation::takeBondTurn() {
+  // On several ranks a bond's ends may change ranks; a small sheet's step is quicker with each
+  // end on its own row (SimParams::bondTurnsFrom). Rows left in a turn are settled first.
+  if (distributed() || particles_.nOwned < params_.bondTurnsFrom) {
+    settleBonds();
+    return BondTurn::Own;
+  }
+  const BondTurn t = bondRows_ == BondRowsCurrent::Higher ? BondTurn::HigherToLower : BondTurn::LowerToHigher;
+  bondRows_ = t == BondTurn::LowerToHigher ? BondRowsCurrent::Higher : BondRowsCurrent::Lower;
+  return t;
+}
+
+void Simulation::settleBonds() {
+  if (bondRows_ == BondRowsCurrent::Both)
+    return;
+  timers_.time("icedem::bond_rows", [&] { settleBondRows(particles_, bonds_, bondRows_); });
+  bondRows_ = BondRowsCurrent::Both;
 }
 
 void Simulation::freeze(int idBegin, int idEnd) {
   requireSettled("freeze");
+  if (!forcesAhead_)
+    settleBonds(); // a frozen particle's rows are no longer written: both hold its bonds' state
   freezeParticles(particles_, idBegin, idEnd);
 }
 
@@ -382,6 +411,13 @@ void Simulation::requireNoForcesAhead(const char *what) const {
     throw std::logic_error(std::string(what) +
                            ": the next step's bonds and contacts have been launched (a step taken with forcesAhead); "
                            "take a step without it first");
+}
+
+void Simulation::requireBondRowsSettled(const char *what) const {
+  if (bondRows_ != BondRowsCurrent::Both)
+    throw std::logic_error(std::string(what) +
+                           ": one row of each bond holds its state (a step taken with forcesAhead); take a step "
+                           "without it first");
 }
 
 void Simulation::requireSettled(const char *what) const {
@@ -401,7 +437,9 @@ void Simulation::step(bool driftAhead, bool forcesAhead) {
   const bool sortDue = params_.sortInterval > 0 && steps_ + 1 - lastSortStep_ >= params_.sortInterval;
   const double half = 0.5 * params_.skin;
   if (nextDisplacement2_ > half * half) {
-    forcesAhead_ = false; // the kernel launched ahead found the rebuild due and did nothing
+    if (forcesAhead_)
+      bondRows_ = bondRowsBeforeAhead_; // the kernel launched ahead found the rebuild due and did nothing
+    forcesAhead_ = false;
     if (distributed())
       timers_.time("icedem::halo_migrate", [&] { migrate(); });
     rebuildContacts(sortDue);
@@ -417,6 +455,7 @@ void Simulation::step(bool driftAhead, bool forcesAhead) {
 
 void Simulation::saveState(CheckpointData &out, const std::string &prefix) const {
   requireSettled("saveState");
+  requireBondRowsSettled("saveState");
   const std::string p = prefix + "/";
   out.ints[p + "sizes"] = {nGlobal_, bonds_.capacity, contacts_.capacity, nWalls_};
   if (distributed()) // gathered at rank 0 into the one-rank layout, with each particle's owner
@@ -509,7 +548,9 @@ void Simulation::loadState(const CheckpointData &in, const std::string &prefix) 
     if (int(sizes[2]) != contacts_.capacity)
       contacts_.allocate(n, int(sizes[2]), nWalls_);
     loadStateFields(in, p, particles_, bonds_, contacts_);
+    computeBondMirrors(particles_, bonds_);
   }
+  bondRows_ = BondRowsCurrent::Both;
   const auto &scalars = in.d(p + "scalars");
   time_ = scalars.at(0);
   nextDisplacement2_ = scalars.at(1);

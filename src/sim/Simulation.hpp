@@ -130,6 +130,7 @@ public:
   Diagnostics diagnostics() const { return diagnostics(0, kAllIds); }
   Diagnostics diagnostics(int idBegin, int idEnd) const;
   double potentialEnergy() const {
+    requireBondRowsSettled("potentialEnergy");
     double e = 0.0;
     withContactLaw(params_.contactModel, [&](auto law) {
       e = computePotentialEnergy(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact);
@@ -193,8 +194,16 @@ private:
   /// Bonds, contacts, then the closing kernel (water, walls, and with `kick` the second half kick);
   /// with `forcesAhead` (see step()) the next step's bonds and contacts behind it.
   void computeForces(double atTime, bool kick, bool driftAhead = false, bool forcesAhead = false);
+  /// The turn of the next fused bond evaluation (BondTurn), and the rows that hold the bonds'
+  /// current state after it.
+  BondTurn takeBondTurn();
+  /// Both rows of every bond made to hold its current state (settleBondRows).
+  void settleBonds();
   /// Throws std::logic_error naming `what` when the state is drifted().
   void requireSettled(const char *what) const;
+  /// Throws where the bonds' rows are in a turn (bondRows_): the state is read after a step taken
+  /// with forcesAhead.
+  void requireBondRowsSettled(const char *what) const;
   /// Throws std::logic_error naming `what` when the next step's bonds have been launched.
   void requireNoForcesAhead(const char *what) const;
 
@@ -260,6 +269,10 @@ private:
   Vec3 wallListOffset_[kMaxWalls]; ///< the walls' offsets when the list was built
   ParticleState particles_;
   BondState bonds_;
+  /// Which bond rows hold the current incremental state: after a fused step in a turn, one of
+  /// each bond's two rows (BondTurn); both again once a step after which the state is read ends.
+  BondRowsCurrent bondRows_ = BondRowsCurrent::Both;
+  BondRowsCurrent bondRowsBeforeAhead_ = BondRowsCurrent::Both; ///< before the turn of a kernel launched ahead
   ContactState contacts_;
   CellList cells_;
   SortScratch sortScratch_; ///< a small system's sorts gather through it and allocate nothing
