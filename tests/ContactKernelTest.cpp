@@ -89,10 +89,10 @@ TEST(ContactKernel, BondRowTestAnswersAsTheRowScan) {
 
 TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
   // Pairs of spheres whose gap lies within 1e-17 to 1e-9 of a radius of touching, either way,
-  // or is zero; radii differ by up to 1e-3. Each particle's candidates: its pair partner and two
-  // far particles. Histories: zero, -0.0 (not +0.0, so it is stored), or loaded (a pair apart
-  // with a history to zero). The contact loop, with its screening pass and without, and the
-  // plain loop start from copies of the same histories and must agree bit for bit in forces,
+  // or is zero; radii differ by up to 1e-3. Each particle's candidates: its pair partner and five
+  // far particles (up to six slots with work: more than one round of the marked slots). Histories: zero, -0.0 (not
+  // +0.0, so it is stored), or loaded (a pair apart with a history to zero). The contact loop, with its screening pass
+  // and without, and the plain loop start from copies of the same histories and must agree bit for bit in forces,
   // torques and histories.
   const int pairs = 4000, n = 2 * pairs;
   const double r = 0.05, dt = 2e-6;
@@ -101,7 +101,7 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
   BondState bs;
   bs.allocate(n, 1);
   ContactState cs;
-  cs.allocate(n, 4, 1);
+  cs.allocate(n, 8, 1);
   auto x = Kokkos::create_mirror(ps.x);       // copies of their own, also on a host backend
   auto flipped = Kokkos::create_mirror(ps.x); // pairs apart touch, touching pairs part by 0.01 r
   auto v = Kokkos::create_mirror_view(ps.v);
@@ -144,10 +144,11 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
     id(i) = (7919 * i) % n; // a permutation: the canonical order is not the index order
   }
   for (int i = 0; i < n; ++i) {
-    count(i) = 3;
+    count(i) = 6;
     const int mate = i ^ 1, far1 = (i + 2 * 97) % n, far2 = (i + 2 * 1013 + 1) % n;
-    const int slots[3] = {mate, far1, far2};
-    for (int s = 0; s < 3; ++s) {
+    const int far3 = (i + 2 * 331) % n, far4 = (i + 2 * 577 + 1) % n, far5 = (i + 2 * 1409) % n;
+    const int slots[6] = {mate, far1, far2, far3, far4, far5};
+    for (int s = 0; s < 6; ++s) {
       partner(i, s) = slots[s];
       partnerId(i, s) = id(slots[s]);
       const int kind = int(rng() % 4);
@@ -204,7 +205,7 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
         for (int c = 0; c < 3; ++c) {
           differ += doubleBits(hf(i, c)) != doubleBits(sf(i, c)) || doubleBits(ht(i, c)) != doubleBits(st(i, c));
           any = any || hf(i, c) != 0.0;
-          for (int s = 0; s < 3; ++s)
+          for (int s = 0; s < 6; ++s)
             differ += doubleBits(hh(i, s, c)) != doubleBits(sh(i, s, c));
         }
         (any ? touching : apart) += 1;
