@@ -37,6 +37,11 @@ KOKKOS_FORCEINLINE_FUNCTION int mirrorSlot(const BondState &bs, int j, int i) {
   return -1;
 }
 
+/// \brief The incremental state in slot s of particle i's row.
+KOKKOS_FORCEINLINE_FUNCTION BondIncrement loadSlotState(const BondState &bs, int i, int s) {
+  return BondIncrement{load3(bs.shear, i, s), load3(bs.bending, i, s), double(bs.twist(i, s))};
+}
+
 /// \brief The bond in slot s of particle i's row (partner j), evaluated from the state in slot q
 /// of particle r's row (by default i's own) with its operands in canonical order (iIsA: i has the
 /// lower id). Either row of a bond gives the same bits where both hold the same state.
@@ -47,11 +52,7 @@ KOKKOS_FORCEINLINE_FUNCTION BondForce evaluateSlot(const ParticleState &ps, cons
     r = i;
     q = s;
   }
-  BondIncrement old;
-  old.shear = load3(bs.shear, r, q);
-  old.bending = load3(bs.bending, r, q);
-  old.twist = bs.twist(r, q);
-  return evaluateBond(law, pair, bs.restLength(i, s), old, dt);
+  return evaluateBond(law, pair, bs.restLength(i, s), loadSlotState(bs, r, q), dt);
 }
 
 /// \brief Writes a bond's new incremental state into slot s of particle i's row.
@@ -160,11 +161,8 @@ struct OwnSideBond {
   KOKKOS_FORCEINLINE_FUNCTION void storeAndAdd(const BondState &bs, int i, Vec3 &f, Vec3 &t) const {
     if (r.broken) {
       bs.intact(i, s) = 0;
-      if (m >= 0) {
-        store3(bs.shear, i, s, load3(bs.shear, j, m));
-        store3(bs.bending, i, s, load3(bs.bending, j, m));
-        bs.twist(i, s) = bs.twist(j, m);
-      }
+      if (m >= 0)
+        storeSlotState(bs, i, s, loadSlotState(bs, j, m));
       return;
     }
     if (writes)
@@ -241,9 +239,7 @@ inline void settleBondRows(const ParticleState &ps, const BondState &bs, BondRow
           const bool iIsA = ps.id(i) < ps.id(j);
           if (iIsA == lowerCurrent)
             continue; // this row is a current one
-          store3(bs.shear, i, s, load3(bs.shear, j, m));
-          store3(bs.bending, i, s, load3(bs.bending, j, m));
-          bs.twist(i, s) = bs.twist(j, m);
+          storeSlotState(bs, i, s, loadSlotState(bs, j, m));
         }
       });
 }

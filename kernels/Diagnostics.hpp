@@ -103,8 +103,8 @@ double computePotentialEnergy(Law, const ParticleState &ps, const BondState &bs,
           if (!bs.intact(i, s))
             continue;
           const double L = norm(load3(ps.x, j) - load3(ps.x, i));
-          BondIncrement st{load3(bs.shear, i, s), load3(bs.bending, i, s), bs.twist(i, s)};
-          sum += 0.5 * bondEnergy(bondLaw, ps.radius(i), ps.radius(j), L - bs.restLength(i, s), st);
+          sum +=
+              0.5 * bondEnergy(bondLaw, ps.radius(i), ps.radius(j), L - bs.restLength(i, s), loadSlotState(bs, i, s));
         }
         const int count = cs.count(i) < ccap ? cs.count(i) : ccap;
         for (int s = 0; s < count; ++s) {

@@ -251,10 +251,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
       const double traffic = trafficBytesPerParticle(
           sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), sim.meanTouchingCandidates(), o.batch,
-          sim.kernelItems() == KernelItems::Fused,
-          sim.kernelItems() == KernelItems::Fused && comm.size() == 1 && n >= params.bondTurnsFrom,
-          resolveClosingItems(sim.closingItems()), params.fusedDrift,
-          params.forcesAhead && sim.kernelItems() == KernelItems::Fused && comm.size() == 1 && params.fusedDrift);
+          sim.kernelItems() == KernelItems::Fused, sim.takesBondTurns(), resolveClosingItems(sim.closingItems()),
+          params.fusedDrift, sim.launchesForcesAhead());
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -311,8 +311,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   forcesAhead_ = false;
   // Launching the next step's bonds and contacts behind the closing kernel, its sums go to
   // host-readable memory in place, and the host waits for them after that launch.
-  const bool launchAhead = forcesAhead && s.drift && params_.forcesAhead && items == KernelItems::Fused &&
-                           !distributed() && !timers_.enabled;
+  const bool launchAhead = forcesAhead && s.drift && launchesForcesAhead() && !timers_.enabled;
   long long packed[3 * kMaxWalls + 1];
   long long *const sums = launchAhead ? closingSums_.data() : packed;
   const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
@@ -377,7 +376,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
 BondTurn Simulation::takeBondTurn() {
   // On several ranks a bond's ends may change ranks; a small sheet's step is quicker with each
   // end on its own row (SimParams::bondTurnsFrom). Rows left in a turn are settled first.
-  if (distributed() || particles_.nOwned < params_.bondTurnsFrom) {
+  if (!takesBondTurns()) {
     settleBonds();
     return BondTurn::Own;
   }

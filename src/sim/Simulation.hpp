@@ -175,6 +175,17 @@ public:
   /// The work items the bond and contact kernels take (KernelItems::Auto resolved by backend when
   /// the engine is made; fixed for the engine's life).
   KernelItems kernelItems() const { return items_; }
+  /// Whether the fused kernel takes the bond rows in turn at this size (BondTurn; one rank,
+  /// SimParams::bondTurnsFrom owned particles or more).
+  bool takesBondTurns() const {
+    return items_ == KernelItems::Fused && !distributed() && particles_.nOwned >= params_.bondTurnsFrom;
+  }
+  /// Whether a step after which nothing reads the state launches the next step's bonds and
+  /// contacts ahead (SimParams::forcesAhead, the fused kernel and drift, one rank; not while the
+  /// kernel timers fence each kernel).
+  bool launchesForcesAhead() const {
+    return params_.forcesAhead && params_.fusedDrift && items_ == KernelItems::Fused && !distributed();
+  }
   /// The closing kernel's passes (ClosingItems::Auto resolved by backend).
   ClosingItems closingItems() const { return closing_; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
