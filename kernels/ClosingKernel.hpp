@@ -72,14 +72,74 @@ struct ReduceSink {
   }
 };
 
-/// \brief The closing kernel's work on particle i: its water force, the walls' force and torque
-/// that `walls(x, v, w, fw, tw)` adds to fw and tw (called where there are walls), the second
-/// half kick, and the next drift's displacement into `sink`.
-template <class Walls>
+/// \brief Where the closing work puts a particle's new motion: back into the state's own x, v and
+/// w, only what changes (and f and t where ClosingSettings::storeForces).
+struct InPlaceMotion {
+  static constexpr bool kEvery = false;
+  KOKKOS_INLINE_FUNCTION const Vec3View &xs(const ParticleState &ps) const { return ps.x; }
+  KOKKOS_INLINE_FUNCTION const Vec3View &vs(const ParticleState &ps) const { return ps.v; }
+  KOKKOS_INLINE_FUNCTION const Vec3View &ws(const ParticleState &ps) const { return ps.w; }
+  KOKKOS_INLINE_FUNCTION void still(const ParticleState &, int) const {}
+};
+
+/// \brief A folded step's closing (Simulation::step, forcesAhead): every particle's new position,
+/// velocity and angular velocity go to buffers beside the state's (kEvery: a particle that does
+/// not move is copied), which the host then swaps with the state's, so that the bond and contact
+/// kernel launched ahead may close the particles without a wall-list entry while its other items
+/// still read the state's x, v and w; the closing kernel of the listed particles
+/// (ListedFoldClosing) closes the rest. f and t keep the bond and contact kernel's forces. `flag`:
+/// a word in device memory into which the particles closed by the bond and contact kernel gather,
+/// as a maximum, the bits of every squared displacement above `limitBits` (half the skin,
+/// squared): a rebuild is due, which is all that the host and the next kernel's guard ask of them.
+struct FoldedMotion {
+  static constexpr bool kEvery = true;
+  Vec3View x, v, w;
+  IntView slot; ///< the wall list's entry of each particle, -1 where none (empty: no particle listed)
+  long long *flag = nullptr;
+  long long limitBits = 0;
+  KOKKOS_INLINE_FUNCTION bool active() const { return flag != nullptr; }
+  /// Whether the bond and contact kernel closes particle i: it has no wall-list entry.
+  KOKKOS_INLINE_FUNCTION bool closesInForces(int i) const { return slot.extent(0) == 0 || slot(i) < 0; }
+  KOKKOS_INLINE_FUNCTION const Vec3View &xs(const ParticleState &) const { return x; }
+  KOKKOS_INLINE_FUNCTION const Vec3View &vs(const ParticleState &) const { return v; }
+  KOKKOS_INLINE_FUNCTION const Vec3View &ws(const ParticleState &) const { return w; }
+  /// A particle that does not move: its x, v and w as they are.
+  KOKKOS_INLINE_FUNCTION void still(const ParticleState &ps, int i) const {
+    store3(x, i, load3(ps.x, i));
+    store3(v, i, load3(ps.v, i));
+    store3(w, i, load3(ps.w, i));
+  }
+};
+
+/// \brief The sink of a particle closed by the bond and contact kernel (FoldedMotion): no wall
+/// reactions, and its squared displacement gathered into the flag only where it exceeds the limit.
+struct FoldedSink {
+  long long *flag;
+  long long limitBits;
+  KOKKOS_INLINE_FUNCTION void wall(int, long long, long long, long long) const {}
+  KOKKOS_INLINE_FUNCTION void displacement(long long d2) const {
+    if (d2 > limitBits)
+      Kokkos::atomic_fetch_max(flag, d2);
+  }
+};
+
+/// \brief The wall contacts of a particle without a wall-list entry: none.
+struct NoWallContacts {
+  KOKKOS_INLINE_FUNCTION void operator()(const Vec3 &, const Vec3 &, const Vec3 &, Vec3 &, Vec3 &) const {}
+};
+
+/// \brief The closing kernel's work on particle i (its bond and contact force and torque in f
+/// and t): its water force, the walls' force and torque that `walls(x, v, w, fw, tw)` adds to fw
+/// and tw (called where there are walls), the second half kick, and the next drift's displacement
+/// into `sink`; the new motion goes where `out` puts it (InPlaceMotion; FoldedMotion, with the
+/// kick and the drift).
+template <class Walls, class Sink, class Out>
 KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const ClosingSettings &s, const int i,
-                                               const ReduceSink &sink, const Walls &walls) {
+                                               const Sink &sink, const Walls &walls, const Out &out) {
   const int flag = ps.flags(i);
   if (flag == kFrozen) {
+    if constexpr (Out::kEvery)
+      out.still(ps, i);
     return; // no forces, no motion: nothing on a wall, no displacement
   }
   const Vec3 x = load3(ps.x, i);
@@ -96,7 +156,7 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
     f += fw;
     t += tw;
   }
-  if (s.storeForces) {
+  if (!Out::kEvery && s.storeForces) {
     store3(ps.f, i, f);
     store3(ps.t, i, t);
   }
@@ -114,21 +174,23 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
       v = v + (0.5 * s.dt) * (invM * f + s.gravity);
       w = w + (0.5 * s.dt * invI) * t;
       xNext = x + s.dt * v;
-      store3(ps.x, i, xNext);
+      store3(out.xs(ps), i, xNext);
     } else {
       xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
     }
     if (s.kick) {
-      store3(ps.v, i, v);
-      store3(ps.w, i, w);
+      store3(out.vs(ps), i, v);
+      store3(out.ws(ps), i, w);
     }
   } else if (flag == kDriven) {
     xNext = x + s.dt * s.driveVelocity;
     if (s.drift) {
-      store3(ps.v, i, s.driveVelocity);
-      store3(ps.w, i, Vec3{});
-      store3(ps.x, i, xNext);
+      store3(out.vs(ps), i, s.driveVelocity);
+      store3(out.ws(ps), i, Vec3{});
+      store3(out.xs(ps), i, xNext);
     }
+  } else if constexpr (Out::kEvery) {
+    out.still(ps, i); // fixed
   }
   const Vec3 d = xNext - load3(ps.xRef, i);
   sink.displacement(doubleBits(dot(d, d)));
@@ -155,24 +217,27 @@ template <class Law> struct ClosingKernel {
     particle(i, ReduceSink{out, value_count - 1});
   }
   KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
-    closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
-      const double r = ps.radius(i);
-      const int id = ps.id(i);
-      for (int k = 0; k < s.nWalls; ++k) {
-        const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
-        if (id < wall.idBegin || id >= wall.idEnd)
-          continue;
-        const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
-        if (c.overlap <= 0.0) {
-          store3(cs.wallHistory, i, k, Vec3{});
-          continue;
-        }
-        const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
-        fw += cf.forceOnA;
-        tw += cf.torqueOnA;
-        sink.wall(k, -quantize(cf.forceOnA.x), -quantize(cf.forceOnA.y), -quantize(cf.forceOnA.z));
-      }
-    });
+    closeParticle(
+        ps, s, i, sink,
+        [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
+          const double r = ps.radius(i);
+          const int id = ps.id(i);
+          for (int k = 0; k < s.nWalls; ++k) {
+            const Wall &wall = walls(k); // by reference: the profile stays in memory, not in registers
+            if (id < wall.idBegin || id >= wall.idEnd)
+              continue;
+            const WallContact c = wallContact(wall, wall.point + s.motion.offset[k], x, r);
+            if (c.overlap <= 0.0) {
+              store3(cs.wallHistory, i, k, Vec3{});
+              continue;
+            }
+            const ContactForce cf = wallForce<Law>(s, ps, cs, i, k, c, v, w);
+            fw += cf.forceOnA;
+            tw += cf.torqueOnA;
+            sink.wall(k, -quantize(cf.forceOnA.x), -quantize(cf.forceOnA.y), -quantize(cf.forceOnA.z));
+          }
+        },
+        InPlaceMotion{});
   }
 };
 
@@ -227,17 +292,57 @@ template <class Entry> struct ListedClosing {
     particle(i, ReduceSink{out, value_count - 1});
   }
   KOKKOS_INLINE_FUNCTION void particle(const int i, const ReduceSink &sink) const {
-    closeParticle(ps, s, i, sink, [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
-      const int e = list.slot(i);
-      if (e >= 0)
-        entry(ps, s, list, i, e, x, v, w, fw, tw, sink);
-    });
+    closeParticle(
+        ps, s, i, sink,
+        [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
+          const int e = list.slot(i);
+          if (e >= 0)
+            entry(ps, s, list, i, e, x, v, w, fw, tw, sink);
+        },
+        InPlaceMotion{});
   }
 };
 /// The wall list's closing kernel after the listed wall forces ("icedem::water_kick").
 using ListedClosingKernel = ListedClosing<ListedEntryRead>;
 /// The wall list's closing kernel with the listed wall contacts in it ("icedem::listed_walls_water_kick").
 template <class Law> using ListedWallsClosingKernel = ListedClosing<ListedEntryContacts<Law>>;
+
+/// \brief The closing kernel of a folded step ("icedem::listed_close"): the bond and contact kernel
+/// launched ahead has closed every particle without a wall-list entry (FoldedMotion), and this
+/// kernel closes the listed ones, its items the list's entries: their wall contacts evaluated here
+/// (ListedEntryContacts), water and the kick, into the folded buffers. Its last item takes the flag
+/// that the bond and contact kernel gathered (`gathered`) as its displacement. The same wall sums as the closing
+/// kernels over every particle, and a largest displacement above half the skin exactly where theirs is.
+template <class Law> struct ListedFoldClosing {
+  using value_type = long long[];
+  unsigned value_count; ///< 3 per wall + 1
+  ParticleState ps;
+  ClosingSettings s;
+  WallList list;
+  ListedEntryContacts<Law> entry;
+  FoldedMotion out;
+  const long long *gathered = nullptr;
+  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
+  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
+                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
+    closingSumsJoin(dst, src, value_count);
+  }
+  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
+  KOKKOS_INLINE_FUNCTION void operator()(const int e, value_type out) const {
+    particle(e, ReduceSink{out, value_count - 1});
+  }
+  KOKKOS_INLINE_FUNCTION void particle(const int e, const ReduceSink &sink) const {
+    if (e == list.count) {
+      sink.displacement(*gathered);
+      return;
+    }
+    const int i = list.index(e);
+    const auto wallContacts = [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
+      entry(ps, s, list, i, e, x, v, w, fw, tw, sink);
+    };
+    closeParticle(ps, s, i, sink, wallContacts, out);
+  }
+};
 
 /// \brief The closing kernel's sums as a value of a size fixed at compile time (N = 3 per wall
 /// + 1), for ClosingItems::ReduceTeams.
@@ -412,6 +517,21 @@ int closeStepListedWalls(Law, const ParticleState &ps, const ContactState &cs, c
   const ListedWallsClosingKernel<Law> k{unsigned(3 * settings.nWalls + 1), ps, settings, list,
                                         ListedEntryContacts<Law>{cs, walls}};
   return reduceClosing("icedem::listed_walls_water_kick", k, ps.nOwned, settings.nWalls, kDeviceMemory, sums, delivery,
+                       teamSums);
+}
+
+/// \brief The closing kernel of a folded step (ListedFoldClosing, "icedem::listed_close"): the listed
+/// particles of `list` (empty where there are no walls) closed into `out`, and the flag at
+/// `gathered` taken in; `list.count + 1` items. The same wall sums in `sums` (delivered as
+/// `delivery` says) as closeStepListedWalls; on a GPU the team reduction where the walls are 1 or 4.
+template <class Law>
+int closeStepFolded(Law, const ParticleState &ps, const ContactState &cs, const WallView &walls,
+                    const ClosingSettings &settings, const WallList &list, const FoldedMotion &out,
+                    const long long *gathered, long long *sums, SumsDelivery delivery = SumsDelivery::Copied,
+                    const TeamSums &teamSums = {}) {
+  const ListedFoldClosing<Law> k{unsigned(3 * settings.nWalls + 1),   ps,  settings, list,
+                                 ListedEntryContacts<Law>{cs, walls}, out, gathered};
+  return reduceClosing("icedem::listed_close", k, list.count + 1, settings.nWalls, kDeviceMemory, sums, delivery,
                        teamSums);
 }
 

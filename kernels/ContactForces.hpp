@@ -3,6 +3,7 @@
 /// (kernel "icedem::contacts"); pairs joined by an intact bond are skipped. Writes f and t: the
 /// particle's bond forces (its rows, summed in slot order) plus its contact forces.
 #include "BondForces.hpp"
+#include "ClosingKernel.hpp"
 #include "State.hpp"
 #include "WallForces.hpp"
 #include "models/ContactLaw.hpp"
@@ -194,6 +195,9 @@ struct RebuildGuard {
   /// Where set, the first item zeroes it: the word into which this step's closing kernel gathers
   /// its largest displacement as a maximum (TeamSums::largest).
   long long *zero = nullptr;
+  /// Where set, the first item zeroes it too: the word into which the next step's kernel, launched
+  /// ahead and folded, gathers its flag (FoldedMotion::flag).
+  long long *zeroNextFlag = nullptr;
   KOKKOS_INLINE_FUNCTION bool due() const { return displacement2 != nullptr && bitsDouble(*displacement2) > limit; }
 };
 
@@ -213,11 +217,16 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
   ListedWallForces<Law> walls;   ///< Fused: the wall list's entries, items nOwned on
   RebuildGuard guard;            ///< Fused: nothing is done where a rebuild is due
   BondTurn turn = BondTurn::Own; ///< Fused with Turns: how the bond rows' state is read and written
+  /// Fused and active: each particle without a wall-list entry is also closed here (water, kick
+  /// and drift with the settings `walls.s`), into the folded buffers (FoldedMotion).
+  FoldedMotion fold;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     if constexpr (Fused) {
       if (i == 0 && guard.zero != nullptr)
         *guard.zero = 0;
+      if (i == 0 && guard.zeroNextFlag != nullptr)
+        *guard.zeroNextFlag = 0;
       if (guard.due())
         return;
     }
@@ -231,6 +240,9 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
     if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
       store3(ps.f, i, f);
       store3(ps.t, i, t);
+      if constexpr (Fused)
+        if (fold.active() && fold.closesInForces(i))
+          fold.still(ps, i);
       return;
     }
     if constexpr (Fused)
@@ -275,6 +287,9 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
     }
     store3(ps.f, i, fb + f);
     store3(ps.t, i, tb + t);
+    if constexpr (Fused)
+      if (fold.active() && fold.closesInForces(i))
+        closeParticle(ps, walls.s, i, FoldedSink{fold.flag, fold.limitBits}, NoWallContacts{}, fold);
   }
 };
 
@@ -286,9 +301,9 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
 template <class Law>
 void computeContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                           const ContactLaw &law, double dt) {
-  Kokkos::parallel_for(
-      "icedem::contacts", RangePolicy(0, ps.nOwned),
-      ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{}, RebuildGuard{}});
+  Kokkos::parallel_for("icedem::contacts", RangePolicy(0, ps.nOwned),
+                       ParticleForces<Law, false>{ps, bs, cs, BondLaw{}, law, dt, ListedWallForces<Law>{},
+                                                  RebuildGuard{}, BondTurn::Own, FoldedMotion{}});
 }
 
 /// \brief Bond and contact forces of every owned particle in one kernel (KernelItems::Fused,
@@ -305,16 +320,16 @@ template <class Law>
 void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &bs, const ContactState &cs,
                                  const BondLaw &bondLaw, const ContactLaw &law, double dt,
                                  const ListedWallForces<Law> &walls = {}, const RebuildGuard &guard = {},
-                                 BondTurn turn = BondTurn::Own) {
+                                 BondTurn turn = BondTurn::Own, const FoldedMotion &fold = {}) {
   const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
   const RangePolicy items(0, ps.nOwned + entries);
   if (turn == BondTurn::Own) // a kernel without the turn's code: it would lengthen a small sheet's chains
     Kokkos::parallel_for("icedem::bonds_contacts", items,
-                         ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard});
+                         ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, BondTurn::Own, fold});
   else
     Kokkos::parallel_for(
         "icedem::bonds_contacts", items,
-        ParticleForces<Law, true, kScreenCandidates, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, turn});
+        ParticleForces<Law, true, kScreenCandidates, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, turn, fold});
 }
 
 } // namespace icedem

@@ -191,7 +191,8 @@ TEST(ContactKernel, ScreenedSlotsGiveEveryPairsBits) {
       Kokkos::parallel_for("icedem::test_every_slot", RangePolicy(0, n), EverySlot<Law>{ps, bs, plain, law, dt, f, t});
       Kokkos::parallel_for("icedem::test_contacts", RangePolicy(0, n),
                            ParticleForces<Law, false, kScreened>{ps, bs, loop, BondLaw{}, law, dt,
-                                                                 ListedWallForces<Law>{}, RebuildGuard{}});
+                                                                 ListedWallForces<Law>{}, RebuildGuard{}, BondTurn::Own,
+                                                                 FoldedMotion{}});
       Kokkos::fence();
       auto hf = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
       auto ht = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), t);

@@ -347,6 +347,10 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   }
   EXPECT_NE(off.find("\"forces_ahead\": false"), std::string::npos);
   EXPECT_NE(on.find("\"forces_ahead\": true"), std::string::npos);
+  // A host backend folds the closing of the particles away from the walls into the kernel launched
+  // ahead at every size; a GPU only from SimParams::foldedCloseFrom particles, above this sheet's.
+  EXPECT_NE(off.find("\"folded_close\": false"), std::string::npos);
+  EXPECT_NE(on.find(kDeviceMemory ? "\"folded_close\": false" : "\"folded_close\": true"), std::string::npos);
   EXPECT_NE(test::readFile(out / "reduce" / "summary.json").find("\"closing\": \"reduce\""), std::string::npos);
   fs::remove_all(out);
 }

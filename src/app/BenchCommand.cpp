@@ -49,10 +49,13 @@ std::string csvQuoted(const std::string &text) {
 /// touches (`touching`: the mean number of such candidates a particle; one apart keeps its zero).
 /// With the wall list (ClosingItems::WallList) a particle reads its list entry instead of its wall
 /// histories; the listed particles' wall work is left out (a small fraction of a sheet). With the
-/// next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back.
+/// next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back;
+/// folded (`folds`: FoldedMotion) the bond and contact kernel closes the particles without a wall
+/// entry itself (their xRef and entry read, x v w written to the folded buffers), and the closing
+/// kernel takes only the listed ones (left out as above).
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, double touching,
-                               int walls, bool fused, bool turns, ClosingItems closingForm, bool fusedDrift,
-                               bool ahead) {
+                               int walls, bool fused, bool turns, ClosingItems closingForm, bool fusedDrift, bool ahead,
+                               bool folds) {
   constexpr double R = sizeof(StateReal);
   const double bondState = 7 * R; // shear, bending, twist
   // The drift's own kernel, or, fused into the closing kernel, the position it stores there.
@@ -73,6 +76,8 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
                           + 2 * 24;                                            // f t
   const double wallState = closingForm == ClosingItems::WallList ? 4.0 : walls * 2 * 3 * R; // entry; or histories
   const double closing = 5 * 24 + 3 * 8 + 2 * 4 + 24 + (ahead ? 2 : 4) * 24 + wallState;    // state, xRef; (f t) v w
+  if (folds)
+    return bonds + contacts + 24 + 4 + 3 * 24; // xRef, entry; x v w into the folded buffers
   return drift + bonds + contacts + closing;
 }
 
@@ -252,7 +257,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double traffic = trafficBytesPerParticle(
           sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), sim.meanTouchingCandidates(), o.batch,
           sim.kernelItems() == KernelItems::Fused, sim.takesBondTurns(), resolveClosingItems(sim.closingItems()),
-          params.fusedDrift, sim.launchesForcesAhead());
+          params.fusedDrift, sim.launchesForcesAhead(), sim.foldsClosing());
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

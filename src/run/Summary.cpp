@@ -154,7 +154,8 @@ JsonObject caseSummary(const CaseRun &c, const Simulation &sim, const StepLoopOu
   kernels.add("items", kernelItemsName(sim.kernelItems()))
       .add("closing", closingItemsName(resolveClosingItems(sim.closingItems())))
       .add("drift", sp.fusedDrift ? "fused" : "separate")
-      .add("forces_ahead", sp.forcesAhead && fused && comm.size() == 1);
+      .add("forces_ahead", sp.forcesAhead && fused && comm.size() == 1)
+      .add("folded_close", sim.foldsClosing());
   JsonObject summary;
   summary.add("status", status)
       .add("message", message)

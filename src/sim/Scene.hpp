@@ -93,6 +93,14 @@ struct SimParams {
   /// lengthen a small sheet's chains; docs/performance.md); a host backend, whose default is the
   /// bond kernel, takes turns at every size. No effect on results.
   int bondTurnsFrom = kDeviceMemory ? 50000 : 0;
+  /// A bond and contact kernel launched ahead also closes (water, kick, drift) the particles
+  /// without a wall-list entry, and the next closing kernel only the listed ones (FoldedMotion),
+  /// from this many owned particles on. On a GPU the crossover measured lies between 1e4 particles
+  /// (a loss: the closing kernel's length is set by its listed particles' wall contacts) and 3e4
+  /// (docs/performance.md); a host backend folds at every size, so the CPU tests run it. The same
+  /// bits on a host backend; on a GPU the folded kernel fuses a*b+c into one rounding in other
+  /// places than the closing kernel does (with nvcc's -fmad=false the same bits there too).
+  int foldedCloseFrom = kDeviceMemory ? 20000 : 0;
 };
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:

@@ -95,9 +95,11 @@ Simulation::Simulation(const SimParams &params, const Scene &scene) : params_(pa
   wallForce_.assign(3 * nWalls_, 0.0);
   closingSums_ = Kokkos::View<long long *, SumsSpace>("icedem::closing_sums", 3 * nWalls_ + 1);
   displacementCopy_ = Kokkos::View<long long *, MemSpace>("icedem::displacement_copy", 2);
-  // Rows for the closing kernel's teams to leave their sums in (one wall or four; TeamSums).
+  foldFlags_ = Kokkos::View<long long *, MemSpace>("icedem::fold_flags", 2);
+  // Rows for the closing kernel's teams to leave their sums in (one wall or four; TeamSums): at
+  // most n + 1 items (a folded step's closing kernel takes the listed particles and the flag).
   closingTeamRows_ = Kokkos::View<long long *, SumsSpace>(
-      "icedem::closing_team_sums", size_t(closingTeamsFor(std::max(1, n), kDeviceMemory).league) * (3 * 4 + 1));
+      "icedem::closing_team_sums", size_t(closingTeamsFor(std::max(1, n) + 1, kDeviceMemory).league) * (3 * 4 + 1));
 
   // The kernels' work items, fixed for the engine: the fused kernel writes no force rows, so
   // they are allocated without slots.
@@ -245,6 +247,9 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   const long long stepNumber = steps_ + 1;
   long long *const word = displacementCopy_.data() + (stepNumber & 1);
   long long *const nextWord = displacementCopy_.data() + ((stepNumber + 1) & 1);
+  // The flag words of the folded kernels (FoldedMotion): each fused kernel zeroes the word that the
+  // one after it will gather into, which no other kernel between them reads or writes.
+  long long *const nextFlag = foldFlags_.data() + ((stepNumber + 1) & 1);
   const KernelItems items = kernelItems();
   for (int k = 0; k < nWalls_; ++k)
     if (!externalMotion_[k]) {
@@ -264,6 +269,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   s.drift = kick && driftAhead;
   const ClosingItems form = resolveClosingItems(closing_);
   const bool listed = form == ClosingItems::WallList && nWalls_ > 0;
+  bool listBuilt = false;
   if (listed) {
     // The list is built again after a reordering and when a wall has moved by half a skin since.
     const double half2 = 0.25 * params_.skin * params_.skin;
@@ -278,16 +284,24 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
         for (int k = 0; k < nWalls_; ++k)
           wallListOffset_[k] = motion_.offset[k];
         wallListStale_ = false;
+        listBuilt = true;
       });
   }
   const bool wallsInClosing = forcesAhead_ && listed && particles_.nOwned < params_.wallsInClosingBelow;
+  // Launching the next step's bonds and contacts behind the closing kernel, its sums go to
+  // host-readable memory in place, and the host waits for them after that launch.
+  const bool launchAhead = forcesAhead && s.drift && launchesForcesAhead() && !timers_.enabled;
+  // The wall list (or no walls) lets the kernel launched ahead close the particles without an
+  // entry; this step then closes the listed ones, unless the list has been built again since.
+  const bool foldable = foldsClosing();
+  const bool closeFolded = forcesAhead_ && aheadFolded_ && launchAhead && foldable && !listBuilt;
   withContactLaw(params_.contactModel, [&](auto law) {
     using Law = decltype(law);
     if (forcesAhead_) {
       // The bonds and contacts were launched with the last step's closing kernel: the walls alone,
       // now that the structure has moved (the same functor as the fused kernel's wall items), or,
       // below SimParams::wallsInClosingBelow, in the closing kernel.
-      if (listed && !wallsInClosing)
+      if (listed && !wallsInClosing && !closeFolded)
         timers_.time("icedem::walls",
                      [&] { computeListedWallForces(law, particles_, contacts_, walls_, s, wallList_); });
     } else if (items == KernelItems::Fused) {
@@ -296,7 +310,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
           listed ? ListedWallForces<Law>{particles_, contacts_, walls_, s, wallList_} : ListedWallForces<Law>{};
       timers_.time("icedem::bonds_contacts", [&] {
         computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, dt,
-                                    wallItems, RebuildGuard{nullptr, 0.0, word}, takeBondTurn());
+                                    wallItems, RebuildGuard{nullptr, 0.0, word, nextFlag}, takeBondTurn());
       });
     } else {
       settleBonds(); // the bond kernel reads and writes both rows
@@ -309,9 +323,6 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     }
   });
   forcesAhead_ = false;
-  // Launching the next step's bonds and contacts behind the closing kernel, its sums go to
-  // host-readable memory in place, and the host waits for them after that launch.
-  const bool launchAhead = forcesAhead && s.drift && launchesForcesAhead() && !timers_.enabled;
   long long packed[3 * kMaxWalls + 1];
   long long *const sums = launchAhead ? closingSums_.data() : packed;
   const SumsDelivery delivery = launchAhead ? SumsDelivery::InPlace : SumsDelivery::Copied;
@@ -327,7 +338,20 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
       teamSums = TeamSums{closingTeamRows_.data(), word};
   }
   int league = 0;
-  if (wallsInClosing)
+  if (closeFolded) {
+    // The kernel launched ahead has closed the particles without an entry into the folded
+    // buffers: the listed ones join them there, and the buffers become the state.
+    const FoldedMotion out{foldX_, foldV_, foldW_, IntView{}, nullptr, 0};
+    timers_.time("icedem::listed_close", [&] {
+      withContactLaw(params_.contactModel, [&](auto law) {
+        league = closeStepFolded(law, particles_, contacts_, walls_, s, listed ? wallList_ : WallList{}, out,
+                                 foldFlags_.data() + (stepNumber & 1), sums, delivery, teamSums);
+      });
+    });
+    std::swap(particles_.x, foldX_);
+    std::swap(particles_.v, foldV_);
+    std::swap(particles_.w, foldW_);
+  } else if (wallsInClosing)
     timers_.time("icedem::listed_walls_water_kick", [&] {
       withContactLaw(params_.contactModel, [&](auto law) {
         league = closeStepListedWalls(law, particles_, contacts_, walls_, s, wallList_, sums, delivery, teamSums);
@@ -348,13 +372,41 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   if (launchAhead) {
     closed_.record();
     const double half = 0.5 * params_.skin;
-    const RebuildGuard guard{word, half * half, nextWord};
+    const RebuildGuard guard{word, half * half, nextWord, foldFlags_.data() + ((stepNumber + 2) & 1)};
     bondRowsBeforeAhead_ = bondRows_;
     const BondTurn turn = takeBondTurn();
+    // With the wall list (or no walls) the kernel launched ahead also closes the particles without
+    // an entry (water, kick and drift into the folded buffers), the next closing kernel the rest.
+    FoldedMotion fold;
+    ClosingSettings closing = s; // this step's water, gravity and time step: the next one's
+    bool folds = foldable;
+    if (folds && foldX_.extent(0) != particles_.x.extent(0)) {
+      // 72 bytes a particle: where the device has no room for them, the steps close in place.
+      const size_t n = particles_.x.extent(0);
+      try {
+        foldX_ = Vec3View("icedem::x_folded", n);
+        foldV_ = Vec3View("icedem::v_folded", n);
+        foldW_ = Vec3View("icedem::w_folded", n);
+      } catch (const std::exception &) {
+        foldX_ = foldV_ = foldW_ = Vec3View();
+        foldUnavailable_ = true;
+        folds = false;
+      }
+    }
+    if (folds)
+      fold = FoldedMotion{foldX_,
+                          foldV_,
+                          foldW_,
+                          listed ? wallList_.slot : IntView{},
+                          foldFlags_.data() + ((stepNumber + 1) & 1),
+                          doubleBits(half * half)};
     withContactLaw(params_.contactModel, [&](auto law) {
+      using Law = decltype(law);
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
-                                  ListedWallForces<decltype(law)>{}, guard, turn);
+                                  ListedWallForces<Law>{particles_, contacts_, walls_, closing, WallList{}}, guard,
+                                  turn, fold);
     });
+    aheadFolded_ = folds;
     forcesAhead_ = true;
     closed_.wait();
     if (league > 0)
@@ -585,6 +637,8 @@ long long Simulation::stateBytes() const {
   add(wallList_.force);
   add(wallList_.torque);
   add(wallList_.reaction);
+  for (const auto *v : {&foldX_, &foldV_, &foldW_})
+    add(*v);
   total += sortScratch_.bytes();
   return total;
 }

@@ -186,6 +186,14 @@ public:
   bool launchesForcesAhead() const {
     return params_.forcesAhead && params_.fusedDrift && items_ == KernelItems::Fused && !distributed();
   }
+  /// Whether a kernel launched ahead also closes the particles without a wall-list entry
+  /// (FoldedMotion; the wall list or no walls, SimParams::foldedCloseFrom owned particles or more,
+  /// and room on the device for the folded buffers).
+  bool foldsClosing() const {
+    const ClosingItems form = resolveClosingItems(closing_);
+    return launchesForcesAhead() && (form == ClosingItems::WallList || nWalls_ == 0) &&
+           particles_.nOwned >= params_.foldedCloseFrom && !foldUnavailable_;
+  }
   /// The closing kernel's passes (ClosingItems::Auto resolved by backend).
   ClosingItems closingItems() const { return closing_; }
   /// Bytes in use on the GPU (all allocations of the process and the runtime); -1 without one.
@@ -274,9 +282,17 @@ private:
   Kokkos::View<long long *, MemSpace> displacementCopy_;
   /// The closing kernel's rows of sums by team (TeamSums), host-readable.
   Kokkos::View<long long *, SumsSpace> closingTeamRows_;
-  QueueMark closed_;               ///< the queue after the last closing kernel
-  WallList wallList_;              ///< ClosingItems::WallList: the particles within reach of a wall
-  bool wallListStale_ = true;      ///< built before the next wall forces (the particles were reordered)
+  /// The folded buffers (FoldedMotion): a folded step's new x, v and w, swapped with the state's
+  /// after its closing kernel; allocated with the first kernel launched ahead.
+  Vec3View foldX_, foldV_, foldW_;
+  /// The folded bond and contact kernels' flags (FoldedMotion::flag), one word for the steps of each
+  /// parity, in device memory.
+  Kokkos::View<long long *, MemSpace> foldFlags_;
+  bool aheadFolded_ = false;     ///< this step's bond and contact kernel, launched ahead, closed the unlisted particles
+  bool foldUnavailable_ = false; ///< the folded buffers did not fit in the device's memory
+  QueueMark closed_;             ///< the queue after the last closing kernel
+  WallList wallList_;            ///< ClosingItems::WallList: the particles within reach of a wall
+  bool wallListStale_ = true;    ///< built before the next wall forces (the particles were reordered)
   Vec3 wallListOffset_[kMaxWalls]; ///< the walls' offsets when the list was built
   ParticleState particles_;
   BondState bonds_;
