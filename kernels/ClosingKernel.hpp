@@ -310,37 +310,28 @@ template <class Law> using ListedWallsClosingKernel = ListedClosing<ListedEntryC
 /// \brief The closing kernel of a folded step ("icedem::listed_close"): the bond and contact kernel
 /// launched ahead has closed every particle without a wall-list entry (FoldedMotion), and this
 /// kernel closes the listed ones, its items the list's entries: their wall contacts evaluated here
-/// (ListedEntryContacts), water and the kick, into the folded buffers. Its last item takes the flag
-/// that the bond and contact kernel gathered (`gathered`) as its displacement. The same wall sums as the closing
-/// kernels over every particle, and a largest displacement above half the skin exactly where theirs is.
-template <class Law> struct ListedFoldClosing {
-  using value_type = long long[];
-  unsigned value_count; ///< 3 per wall + 1
-  ParticleState ps;
-  ClosingSettings s;
-  WallList list;
-  ListedEntryContacts<Law> entry;
+/// (ListedEntryContacts, as ListedWallsClosingKernel, whose sums it keeps), water and the kick,
+/// into the folded buffers. Its last item takes the flag that the bond and contact kernel gathered
+/// (`gathered`) as its displacement. The same wall sums as the closing kernels over every particle,
+/// and a largest displacement above half the skin exactly where theirs is.
+template <class Law> struct ListedFoldClosing : ListedWallsClosingKernel<Law> {
+  using Base = ListedWallsClosingKernel<Law>;
+  using typename Base::value_type;
   FoldedMotion out;
   const long long *gathered = nullptr;
-  KOKKOS_INLINE_FUNCTION void init(value_type v) const { closingSumsInit(v, value_count); }
-  KOKKOS_INLINE_FUNCTION void join(ICEDEM_JOIN_QUALIFIER value_type dst,
-                                   const ICEDEM_JOIN_QUALIFIER value_type src) const {
-    closingSumsJoin(dst, src, value_count);
-  }
-  KOKKOS_INLINE_FUNCTION void final(value_type v) const { closingSumsFinal(s, v, value_count); }
-  KOKKOS_INLINE_FUNCTION void operator()(const int e, value_type out) const {
-    particle(e, ReduceSink{out, value_count - 1});
+  KOKKOS_INLINE_FUNCTION void operator()(const int e, value_type sums) const {
+    particle(e, ReduceSink{sums, this->value_count - 1});
   }
   KOKKOS_INLINE_FUNCTION void particle(const int e, const ReduceSink &sink) const {
-    if (e == list.count) {
+    if (e == this->list.count) {
       sink.displacement(*gathered);
       return;
     }
-    const int i = list.index(e);
+    const int i = this->list.index(e);
     const auto wallContacts = [&](const Vec3 &x, const Vec3 &v, const Vec3 &w, Vec3 &fw, Vec3 &tw) {
-      entry(ps, s, list, i, e, x, v, w, fw, tw, sink);
+      this->entry(this->ps, this->s, this->list, i, e, x, v, w, fw, tw, sink);
     };
-    closeParticle(ps, s, i, sink, wallContacts, out);
+    closeParticle(this->ps, this->s, i, sink, wallContacts, out);
   }
 };
 
@@ -529,8 +520,8 @@ int closeStepFolded(Law, const ParticleState &ps, const ContactState &cs, const 
                     const ClosingSettings &settings, const WallList &list, const FoldedMotion &out,
                     const long long *gathered, long long *sums, SumsDelivery delivery = SumsDelivery::Copied,
                     const TeamSums &teamSums = {}) {
-  const ListedFoldClosing<Law> k{unsigned(3 * settings.nWalls + 1),   ps,  settings, list,
-                                 ListedEntryContacts<Law>{cs, walls}, out, gathered};
+  const ListedFoldClosing<Law> k{
+      {unsigned(3 * settings.nWalls + 1), ps, settings, list, ListedEntryContacts<Law>{cs, walls}}, out, gathered};
   return reduceClosing("icedem::listed_close", k, list.count + 1, settings.nWalls, kDeviceMemory, sums, delivery,
                        teamSums);
 }
