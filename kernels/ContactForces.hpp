@@ -8,6 +8,8 @@
 #include "WallForces.hpp"
 #include "models/ContactLaw.hpp"
 
+#include <type_traits>
+
 namespace icedem {
 
 /// \brief True when i and j share an intact bond.
@@ -207,7 +209,8 @@ struct RebuildGuard {
 /// items past the owned particles are the wall list's entries (ListedWallForces). Screened, a
 /// first pass over the first 32 candidate slots stores nothing and marks the slots with work, and
 /// the second evaluates those; the same bits as evaluating every slot.
-template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns = false> struct ParticleForces {
+template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns = false, bool Folds = false>
+struct ParticleForces {
   ParticleState ps;
   BondState bs;
   ContactState cs;
@@ -217,7 +220,7 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
   ListedWallForces<Law> walls;   ///< Fused: the wall list's entries, items nOwned on
   RebuildGuard guard;            ///< Fused: nothing is done where a rebuild is due
   BondTurn turn = BondTurn::Own; ///< Fused with Turns: how the bond rows' state is read and written
-  /// Fused and active: each particle without a wall-list entry is also closed here (water, kick
+  /// Fused with Folds: each particle without a wall-list entry is also closed here (water, kick
   /// and drift with the settings `walls.s`), into the folded buffers (FoldedMotion).
   FoldedMotion fold;
 
@@ -240,8 +243,8 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
     if (ps.flags(i) == kFrozen) { // a finished batch case: no forces, its bonds stay as they ended
       store3(ps.f, i, f);
       store3(ps.t, i, t);
-      if constexpr (Fused)
-        if (fold.active() && fold.closesInForces(i))
+      if constexpr (Fused && Folds)
+        if (fold.closesInForces(i))
           fold.still(ps, i);
       return;
     }
@@ -287,8 +290,8 @@ template <class Law, bool Fused, bool Screened = kScreenCandidates, bool Turns =
     }
     store3(ps.f, i, fb + f);
     store3(ps.t, i, tb + t);
-    if constexpr (Fused)
-      if (fold.active() && fold.closesInForces(i))
+    if constexpr (Fused && Folds)
+      if (fold.closesInForces(i))
         closeParticle(ps, walls.s, i, FoldedSink{fold.flag, fold.limitBits}, NoWallContacts{}, fold);
   }
 };
@@ -323,13 +326,19 @@ void computeBondAndContactForces(Law, const ParticleState &ps, const BondState &
                                  BondTurn turn = BondTurn::Own, const FoldedMotion &fold = {}) {
   const int entries = walls.s.nWalls > 0 ? walls.list.count : 0;
   const RangePolicy items(0, ps.nOwned + entries);
-  if (turn == BondTurn::Own) // a kernel without the turn's code: it would lengthen a small sheet's chains
+  // A kernel without the turn's code, or without the fold's, where it does not take them: the
+  // turn's would lengthen a small sheet's chains, the fold's take registers from its warps.
+  const auto launch = [&](auto turns, auto folds) {
     Kokkos::parallel_for("icedem::bonds_contacts", items,
-                         ParticleForces<Law, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, BondTurn::Own, fold});
+                         ParticleForces<Law, true, kScreenCandidates, decltype(turns)::value, decltype(folds)::value>{
+                             ps, bs, cs, bondLaw, law, dt, walls, guard, turn, fold});
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
+  if (turn == BondTurn::Own)
+    fold.active() ? launch(No{}, Yes{}) : launch(No{}, No{});
   else
-    Kokkos::parallel_for(
-        "icedem::bonds_contacts", items,
-        ParticleForces<Law, true, kScreenCandidates, true>{ps, bs, cs, bondLaw, law, dt, walls, guard, turn, fold});
+    fold.active() ? launch(Yes{}, Yes{}) : launch(Yes{}, No{});
 }
 
 } // namespace icedem

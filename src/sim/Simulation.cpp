@@ -249,7 +249,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   long long *const nextWord = displacementCopy_.data() + ((stepNumber + 1) & 1);
   // The flag words of the folded kernels (FoldedMotion): each fused kernel zeroes the word that the
   // one after it will gather into, which no other kernel between them reads or writes.
-  long long *const nextFlag = foldFlags_.data() + ((stepNumber + 1) & 1);
+  long long *const nextFlag = foldsClosing() ? foldFlags_.data() + ((stepNumber + 1) & 1) : nullptr;
   const KernelItems items = kernelItems();
   for (int k = 0; k < nWalls_; ++k)
     if (!externalMotion_[k]) {
@@ -372,7 +372,8 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   if (launchAhead) {
     closed_.record();
     const double half = 0.5 * params_.skin;
-    const RebuildGuard guard{word, half * half, nextWord, foldFlags_.data() + ((stepNumber + 2) & 1)};
+    const RebuildGuard guard{word, half * half, nextWord,
+                             foldable ? foldFlags_.data() + ((stepNumber + 2) & 1) : nullptr};
     bondRowsBeforeAhead_ = bondRows_;
     const BondTurn turn = takeBondTurn();
     // With the wall list (or no walls) the kernel launched ahead also closes the particles without
