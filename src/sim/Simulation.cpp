@@ -379,7 +379,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     // With the wall list (or no walls) the kernel launched ahead also closes the particles without
     // an entry (water, kick and drift into the folded buffers), the next closing kernel the rest.
     FoldedMotion fold;
-    ClosingSettings closing = s; // this step's water, gravity and time step: the next one's
+    const ClosingSettings &closing = s; // this step's water, gravity and time step: the next one's
     bool folds = foldable;
     if (folds && foldX_.extent(0) != particles_.x.extent(0)) {
       // 72 bytes a particle: where the device has no room for them, the steps close in place.
@@ -402,10 +402,11 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
                           foldFlags_.data() + ((stepNumber + 1) & 1),
                           doubleBits(half * half)};
     withContactLaw(params_.contactModel, [&](auto law) {
-      using Law = decltype(law);
+      ListedWallForces<decltype(law)> noWallItems; // no entries: the fold's settings alone
+      if (folds)
+        noWallItems.s = closing;
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
-                                  ListedWallForces<Law>{particles_, contacts_, walls_, closing, WallList{}}, guard,
-                                  turn, fold);
+                                  noWallItems, guard, turn, fold);
     });
     aheadFolded_ = folds;
     forcesAhead_ = true;
