@@ -379,21 +379,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     // With the wall list (or no walls) the kernel launched ahead also closes the particles without
     // an entry (water, kick and drift into the folded buffers), the next closing kernel the rest.
     FoldedMotion fold;
-    const ClosingSettings &closing = s; // this step's water, gravity and time step: the next one's
-    bool folds = foldable;
-    if (folds && foldX_.extent(0) != particles_.x.extent(0)) {
-      // 72 bytes a particle: where the device has no room for them, the steps close in place.
-      const size_t n = particles_.x.extent(0);
-      try {
-        foldX_ = Vec3View("icedem::x_folded", n);
-        foldV_ = Vec3View("icedem::v_folded", n);
-        foldW_ = Vec3View("icedem::w_folded", n);
-      } catch (const std::exception &) {
-        foldX_ = foldV_ = foldW_ = Vec3View();
-        foldUnavailable_ = true;
-        folds = false;
-      }
-    }
+    const bool folds = foldable && foldBuffersReady();
     if (folds)
       fold = FoldedMotion{foldX_,
                           foldV_,
@@ -404,7 +390,7 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     withContactLaw(params_.contactModel, [&](auto law) {
       ListedWallForces<decltype(law)> noWallItems; // no entries: the fold's settings alone
       if (folds)
-        noWallItems.s = closing;
+        noWallItems.s = s; // this step's water, gravity and time step: the next one's
       computeBondAndContactForces(law, particles_, bonds_, contacts_, params_.bond, params_.particleContact, params_.dt,
                                   noWallItems, guard, turn, fold);
     });
@@ -425,6 +411,23 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
   // The state is read after this step: both rows of every bond hold it again.
   if (!forcesAhead)
     settleBonds();
+}
+
+bool Simulation::foldBuffersReady() {
+  const size_t n = particles_.x.extent(0);
+  if (foldX_.extent(0) == n)
+    return true;
+  // 72 bytes a particle: where the device has no room for them, the steps close in place.
+  try {
+    foldX_ = Vec3View("icedem::x_folded", n);
+    foldV_ = Vec3View("icedem::v_folded", n);
+    foldW_ = Vec3View("icedem::w_folded", n);
+    return true;
+  } catch (const std::exception &) {
+    foldX_ = foldV_ = foldW_ = Vec3View();
+    foldUnavailable_ = true;
+    return false;
+  }
 }
 
 BondTurn Simulation::takeBondTurn() {

@@ -216,6 +216,9 @@ private:
   /// The turn of the next fused bond evaluation (BondTurn), and the rows that hold the bonds'
   /// current state after it.
   BondTurn takeBondTurn();
+  /// The folded buffers (foldX_, foldV_, foldW_) sized to the particles, allocated where they are
+  /// not; false, and no folding from then on, where the device has no room for them.
+  bool foldBuffersReady();
   /// Both rows of every bond made to hold its current state (settleBondRows).
   void settleBonds();
   /// Throws std::logic_error naming `what` when the state is drifted().
