@@ -23,6 +23,7 @@
 /// The other two test every particle against every wall here: one parallel_reduce over the
 /// particles (closeStep; its sums a runtime-sized array), or the same over teams of particles (its
 /// sums a value of fixed size).
+#include "Integrate.hpp"
 #include "Reduce.hpp"
 #include "State.hpp"
 #include "WallForces.hpp"
@@ -145,16 +146,19 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
   const Vec3 x = load3(ps.x, i);
   Vec3 v = load3(ps.v, i), w = load3(ps.w, i);
   Vec3 f = load3(ps.f, i), t = load3(ps.t, i);
+  // The arithmetic below rounds each product and sum on its own (mulRn, addRn, and the kicks and
+  // drift of Integrate.hpp): the bond and contact kernel launched ahead runs it too (FoldedMotion),
+  // and the drift kernel the same kick and drift, with the closing kernel's bits.
   if (s.water && flag == kFree) {
     const WaterForce wf = waterForce(s.waterLaw, x, v, w, ps.radius(i));
-    f += wf.force;
-    t += wf.torque;
+    f = addRn(f, wf.force);
+    t = addRn(t, wf.torque);
   }
   if (s.nWalls > 0) {
     Vec3 fw, tw;
     walls(x, v, w, fw, tw);
-    f += fw;
-    t += tw;
+    f = addRn(f, fw);
+    t = addRn(t, tw);
   }
   if (!Out::kEvery && s.storeForces) {
     store3(ps.f, i, f);
@@ -166,24 +170,25 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
   Vec3 xNext = x;
   if (flag == kFree) {
     const double invM = 1.0 / ps.mass(i), invI = 1.0 / ps.inertia(i);
+    const double halfDt = mulRn(0.5, s.dt), halfDtInvI = mulRn(halfDt, invI);
     if (s.kick) {
-      v = v + (0.5 * s.dt) * (invM * f + s.gravity);
-      w = w + (0.5 * s.dt * invI) * t;
+      v = kickVelocity(v, halfDt, invM, f, s.gravity);
+      w = kickSpin(w, halfDtInvI, t);
     }
     if (s.drift) {
-      v = v + (0.5 * s.dt) * (invM * f + s.gravity);
-      w = w + (0.5 * s.dt * invI) * t;
-      xNext = x + s.dt * v;
+      v = kickVelocity(v, halfDt, invM, f, s.gravity);
+      w = kickSpin(w, halfDtInvI, t);
+      xNext = driftPosition(x, s.dt, v);
       store3(out.xs(ps), i, xNext);
     } else {
-      xNext = x + s.dt * (v + (0.5 * s.dt) * (invM * f + s.gravity));
+      xNext = driftPosition(x, s.dt, kickVelocity(v, halfDt, invM, f, s.gravity));
     }
     if (s.kick) {
       store3(out.vs(ps), i, v);
       store3(out.ws(ps), i, w);
     }
   } else if (flag == kDriven) {
-    xNext = x + s.dt * s.driveVelocity;
+    xNext = driftPosition(x, s.dt, s.driveVelocity);
     if (s.drift) {
       store3(out.vs(ps), i, s.driveVelocity);
       store3(out.ws(ps), i, Vec3{});
@@ -193,7 +198,7 @@ KOKKOS_FORCEINLINE_FUNCTION void closeParticle(const ParticleState &ps, const Cl
     out.still(ps, i); // fixed
   }
   const Vec3 d = xNext - load3(ps.xRef, i);
-  sink.displacement(doubleBits(dot(d, d)));
+  sink.displacement(doubleBits(dotRn(d, d)));
 }
 
 template <class Law> struct ClosingKernel {

@@ -155,6 +155,35 @@ KOKKOS_INLINE_FUNCTION double dot(const Vec3 &a, const Vec3 &b) { return a.x * b
 KOKKOS_INLINE_FUNCTION Vec3 cross(const Vec3 &a, const Vec3 &b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
+/// \brief a * b and a + b, each rounded on its own: never fused with another operation into one
+/// rounding. nvcc fuses a*b+c into one fma by default (-fmad=true), and where it does depends on the
+/// code around it, so the same function inlined into two kernels may round differently in each;
+/// arithmetic that two kernels must do to the same bits (closeParticle) is written with these. On
+/// the host they are the plain operations, as the host builds round them (x86-64 has no fma below
+/// -march=native, and ICEDEM_NATIVE compiles with -ffp-contract=off).
+KOKKOS_FORCEINLINE_FUNCTION double mulRn(double a, double b) {
+#ifdef __CUDA_ARCH__
+  return __dmul_rn(a, b);
+#else
+  return a * b;
+#endif
+}
+KOKKOS_FORCEINLINE_FUNCTION double addRn(double a, double b) {
+#ifdef __CUDA_ARCH__
+  return __dadd_rn(a, b);
+#else
+  return a + b;
+#endif
+}
+KOKKOS_FORCEINLINE_FUNCTION Vec3 mulRn(double s, const Vec3 &a) {
+  return {mulRn(s, a.x), mulRn(s, a.y), mulRn(s, a.z)};
+}
+KOKKOS_FORCEINLINE_FUNCTION Vec3 addRn(const Vec3 &a, const Vec3 &b) {
+  return {addRn(a.x, b.x), addRn(a.y, b.y), addRn(a.z, b.z)};
+}
+KOKKOS_FORCEINLINE_FUNCTION double dotRn(const Vec3 &a, const Vec3 &b) {
+  return mulRn(a.x, b.x) + mulRn(a.y, b.y) + mulRn(a.z, b.z);
+}
 /// \brief The bits of a double as an integer (for a non-negative double their order is the double's).
 KOKKOS_INLINE_FUNCTION long long doubleBits(double v) {
   long long b;

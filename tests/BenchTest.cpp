@@ -1,6 +1,7 @@
 // `icedem bench`: its CSV row, and what the engine holds in memory while it steps, counted from
 // Kokkos' allocation events (src/sim/MemoryWatch.hpp); the kernel timers of a run.
 #include "CliRun.hpp"
+#include "src/sim/Simulation.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,21 @@ TEST(Bench, PeakMemoryOfASortAndARebuildIsTheStateAndOneField) {
   EXPECT_GT(peak, held);
   EXPECT_LT(peak - held, 0.27 * state);
   fs::remove_all(out);
+}
+
+// The folded buffers (72 B a particle) are allocated only beside the room that a sort and a
+// rebuild may take after them: the 100 008 054 particles of the FP32 state that fill an H100 of
+// 85.5 GB leave 15.5 GB free (70.0 GB in use, docs/performance.md), short of their 7.2 GB and
+// the 18.0 GB of room, so such a sheet closes its steps in place; a sheet of 4e6 particles in
+// FP64 (4.5 GB held) folds on that card. An unknown free memory folds.
+TEST(Memory, FoldedBuffersLeaveRoomForASort) {
+  using icedem::Simulation;
+  EXPECT_FALSE(Simulation::foldBuffersFit(15'500'000'000ll, 100'008'054ll));
+  EXPECT_TRUE(Simulation::foldBuffersFit(81'000'000'000ll, 4'001'763ll));
+  const long long n = 1'000'000, need = n * (72 + Simulation::kFoldRoomBytesPerParticle) + (32ll << 20);
+  EXPECT_TRUE(Simulation::foldBuffersFit(need, n));
+  EXPECT_FALSE(Simulation::foldBuffersFit(need - 1, n));
+  EXPECT_TRUE(Simulation::foldBuffersFit(-1, n));
 }
 
 // run.kernel_timers: off, a run's summary times no kernel (not even the engine's set-up, its first

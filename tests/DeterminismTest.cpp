@@ -30,15 +30,18 @@ Simulation defaultCase(int sortInterval, KernelItems items = KernelItems::Auto, 
   p.kernelItems = items;
   p.forcesAhead = forcesAhead;
   p.skin *= skinScale;
-  p.bondTurnsFrom = 0; // the fused engine's bond rows in turn at this size on every backend
+  p.bondTurnsFrom = 0;   // the fused engine's bond rows in turn at this size on every backend
+  p.foldedCloseFrom = 0; // and the unlisted particles closed by the kernel launched ahead
   return Simulation(p, s);
 }
 
 /// The command line of 0.06 s of the HSVA cone breaking a small sheet (bonds break, the cone
-/// carries load from the first steps).
+/// carries load from the first steps). Wherever a step launches the next forces ahead, that kernel
+/// also closes the particles away from the walls, on every backend (run.folded_close).
 std::string shrunkHsva() {
   return test::sourceDir() + "/cases/hsva/cone_v380.toml --set plate.length=0.6 --set plate.width=0.8 --set "
-                             "structure.position=[0.906,0.4,0.0] --set run.end_time=0.06 --set run.snapshot_interval=0";
+                             "structure.position=[0.906,0.4,0.0] --set run.end_time=0.06 --set run.snapshot_interval=0 "
+                             "--set run.folded_close=on";
 }
 
 template <class T> bool bitEqual(const std::vector<T> &a, const std::vector<T> &b) {
@@ -278,6 +281,7 @@ TEST(Determinism, ListedWallsInTheClosingKernelChangeNothing) {
     SimParams p = buildParams(c, scene);
     p.forcesAhead = ahead;
     p.wallsInClosingBelow = wallsInClosingBelow;
+    p.foldedCloseFrom = 0; // the particles away from the walls closed by the kernel launched ahead
     p.skin *= 0.2;
     return Simulation(p, scene);
   };
@@ -332,10 +336,11 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   const std::string hsva = shrunkHsva() + " --set run.kernel_items=fused";
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=off", out / "off"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on", out / "on"));
+  ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.folded_close=off", out / "unfolded"));
   ASSERT_TRUE(test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(
       test::runQuiet(hsva + " --set run.forces_ahead=on --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
-  for (const char *form : {"on", "reduce", "reduce_teams"})
+  for (const char *form : {"on", "unfolded", "reduce", "reduce_teams"})
     expectSameEnd(out / "off", out / form, form);
   EXPECT_GT(test::jsonNumber(test::readFile(out / "on" / "summary.json"), "Fx_step_max_N"), 1.0);
   // Each summary names the forms its run took, so that timings of the same case can be told apart.
@@ -347,10 +352,11 @@ TEST(Determinism, ForcesAheadWithAStructureChangeNothing) {
   }
   EXPECT_NE(off.find("\"forces_ahead\": false"), std::string::npos);
   EXPECT_NE(on.find("\"forces_ahead\": true"), std::string::npos);
-  // A host backend folds the closing of the particles away from the walls into the kernel launched
-  // ahead at every size; a GPU only from SimParams::foldedCloseFrom particles, above this sheet's.
+  // The closing of the particles away from the walls folded into the kernel launched ahead
+  // (run.folded_close = "on"), or not.
   EXPECT_NE(off.find("\"folded_close\": false"), std::string::npos);
-  EXPECT_NE(on.find(kDeviceMemory ? "\"folded_close\": false" : "\"folded_close\": true"), std::string::npos);
+  EXPECT_NE(on.find("\"folded_close\": true"), std::string::npos);
+  EXPECT_NE(test::readFile(out / "unfolded" / "summary.json").find("\"folded_close\": false"), std::string::npos);
   EXPECT_NE(test::readFile(out / "reduce" / "summary.json").find("\"closing\": \"reduce\""), std::string::npos);
   fs::remove_all(out);
 }
@@ -396,7 +402,7 @@ TEST(Determinism, TeamClosingSumsOfFourWallsChangeNothing) {
   }
   const std::string args = cases + "--set plate.length=0.6 --set plate.width=0.8 --set "
                                    "structure.position=[0.906,0.4,0.0] --set run.end_time=0.03 --set "
-                                   "run.snapshot_interval=0";
+                                   "run.snapshot_interval=0 --set run.folded_close=on";
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(args + " --set run.closing_kernel=reduce_teams", out / "reduce_teams"));
   ASSERT_TRUE(
@@ -435,7 +441,7 @@ TEST(Determinism, WallListFollowsMovingWalls) {
   const fs::path out = fs::temp_directory_path() / ("icedem_wall_list_" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string beam = test::sourceDir() + "/cases/bending/beam.toml --set run.end_time=0.06 --set "
-                                               "run.snapshot_interval=0";
+                                               "run.snapshot_interval=0 --set run.folded_close=on";
   ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=reduce", out / "reduce"));
   ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=wall_list", out / "wall_list"));
   ASSERT_TRUE(test::runQuiet(beam + " --set run.closing_kernel=wall_list --set run.kernel_items=fused",

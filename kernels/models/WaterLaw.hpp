@@ -18,7 +18,7 @@ struct WaterLaw {
 KOKKOS_INLINE_FUNCTION double submergedVolume(double r, double zRelative) {
   double d = r - zRelative; // depth of the sphere's bottom below the level = cap height
   d = d < 0.0 ? 0.0 : (d > 2.0 * r ? 2.0 * r : d);
-  return M_PI * d * d * (3.0 * r - d) / 3.0;
+  return mulRn(mulRn(mulRn(M_PI, d), d), mulRn(3.0, r) - d) / 3.0;
 }
 
 struct WaterForce {
@@ -33,12 +33,17 @@ KOKKOS_FORCEINLINE_FUNCTION WaterForce waterForce(const WaterLaw &law, const Vec
   const double vCap = submergedVolume(r, x.z - law.level);
   if (vCap <= 0.0)
     return out;
-  const double phi = vCap / (4.0 / 3.0 * M_PI * r * r * r);
+  // Each product rounded on its own (mulRn): the closing work that calls it runs in two kernels
+  // with the same bits (closeParticle).
+  const double phi = vCap / mulRn(mulRn(mulRn(4.0 / 3.0 * M_PI, r), r), r);
   const Vec3 rel = v - law.current;
-  const double k = 0.5 * law.density * law.drag * phi;
-  out.force = (-k * M_PI * r * r * norm(rel)) * rel;
-  out.force.z += law.density * law.gravity * vCap;
-  out.torque = (-k * r * r * r * r * r * norm(w)) * w;
+  const double k = mulRn(mulRn(mulRn(0.5, law.density), law.drag), phi);
+  out.force = mulRn(mulRn(mulRn(mulRn(mulRn(-k, M_PI), r), r), sqrtd(dotRn(rel, rel))), rel);
+  out.force.z += mulRn(mulRn(law.density, law.gravity), vCap);
+  double kr5 = -k;
+  for (int n = 0; n < 5; ++n)
+    kr5 = mulRn(kr5, r);
+  out.torque = mulRn(mulRn(kr5, sqrtd(dotRn(w, w))), w);
   return out;
 }
 

@@ -171,6 +171,7 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       params.closingItems = closingItemsNamed(o.closing);
       params.fusedDrift = o.drift == "fused";
       params.forcesAhead = forcesAheadNamed(o.ahead);
+      params.foldedCloseFrom = foldedCloseFromNamed(o.fold);
       const long long before = Simulation::deviceBytesInUse();
       Simulation sim(params, merged);
       // Every step with the next drift fused (where --drift allows it), and but for the last of

@@ -31,6 +31,7 @@ struct BenchOptions {
   std::string closing = "auto"; ///< passes of the closing kernel: auto, reduce, split
   std::string drift = "fused";  ///< the drift: fused into the closing kernel, or separate
   std::string ahead = "auto";   ///< the next step's bonds and contacts launched early: auto, on, off
+  std::string fold = "auto";    ///< the kernel launched ahead closes the unlisted particles: auto, on, off
   std::string outDir = "runs/bench";
   std::string label;             ///< free text for the CSV (machine, card, date)
   std::vector<std::string> sets; ///< key=value overrides of the case

@@ -72,6 +72,13 @@ int main(int argc, char **argv) {
                    "(the engine's choice: on with a GPU, off on a host backend), on or off (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));
+  benchCmd
+      ->add_option("--fold", bench.fold,
+                   "the kernel launched ahead also closing (water, kick, drift) the particles away from the walls: "
+                   "auto (the engine's choice: from 20 000 particles on a GPU, every size on a host backend), on "
+                   "(every size) or off (results identical)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "on", "off"}));
   benchCmd->add_option("--label", bench.label, "text for the CSV's label column (machine, card, date)");
   benchCmd->add_option("--set", bench.sets, "override a case value: key=value (repeatable)")
       ->allow_extra_args(false)

@@ -34,6 +34,7 @@ struct RunConfig {
   std::string closingKernel = "auto"; ///< passes of the closing kernel: auto, reduce, split (no effect on results)
   std::string driftKernel = "fused";  ///< drift: fused (into the closing kernel), separate (no effect on results)
   std::string forcesAhead = "auto";   ///< next step's bonds launched early: auto, on, off (no effect on results)
+  std::string foldedClose = "auto";   ///< kernel launched ahead closes the unlisted particles: auto, on, off
   double maxSpeed = 100.0;            ///< a particle faster than this stops the run [m/s]
   double checkpointInterval = 1800.0; ///< wall time between checkpoints [s]; 0: only on SIGINT/SIGTERM
   Array3 gravity{0.0, 0.0, -9.81};

@@ -119,8 +119,12 @@ void describeRun(RunConfig &r, Table &t) {
         "whether a step after which nothing reads the state launches the next step's bond and contact kernel "
         "before the host has read the step's loads, so that the device works while the host moves the structure: "
         "the engine's choice (on with a GPU, off on a host backend), on or off (every choice gives the same result bit "
-        "for bit, except that on a GPU from 20 000 particles the kernel launched ahead also kicks and drifts the "
-        "particles away from the walls, and rounds a*b+c in other places than the closing kernel does)");
+        "for bit)");
+  t.str("folded_close", r.foldedClose, {"auto", "on", "off"},
+        "whether the bond and contact kernel launched ahead (run.forces_ahead) also does the water, kick and drift "
+        "of the particles away from the walls, leaving the next closing kernel the particles within reach of a "
+        "wall: the engine's choice (from 20 000 owned particles on a GPU, every size on a host backend), on at "
+        "every size, or off (every choice gives the same result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),
         "wall time between checkpoints (checkpoint.h5; also at the end and on SIGINT/SIGTERM) [s]; 0 = only on a "

@@ -64,6 +64,7 @@ SimParams buildParams(const CaseConfig &c, const Scene &scene, TimeStepBound *bo
   p.closingItems = closingItemsNamed(c.run.closingKernel);
   p.fusedDrift = c.run.driftKernel == "fused";
   p.forcesAhead = forcesAheadNamed(c.run.forcesAhead);
+  p.foldedCloseFrom = foldedCloseFromNamed(c.run.foldedClose);
 
   const TimeStepBound b = stableTimeStep(p, scene);
   if (boundOut)

@@ -5,6 +5,7 @@
 #include "../../kernels/models/ParallelBond.hpp"
 #include "../../kernels/models/WaterLaw.hpp"
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -100,8 +101,18 @@ struct SimParams {
   /// (docs/performance.md); a host backend folds at every size, so the CPU tests run it. The same
   /// bits on a host backend; on a GPU the folded kernel fuses a*b+c into one rounding in other
   /// places than the closing kernel does (with nvcc's -fmad=false the same bits there too).
-  int foldedCloseFrom = kDeviceMemory ? 20000 : 0;
+  int foldedCloseFrom = kDeviceMemory ? 25000 : 0;
 };
+
+/// \brief SimParams::foldedCloseFrom by the name run.folded_close and `icedem bench --fold` give:
+/// "auto" (the engine's threshold), "on" (every size) or "off" (never).
+inline int foldedCloseFromNamed(const std::string &name) {
+  if (name == "on")
+    return 0;
+  if (name == "off")
+    return std::numeric_limits<int>::max();
+  return SimParams{}.foldedCloseFrom;
+}
 
 /// \brief Stable time-step bound of the stiffest spring on the lightest particle:
 /// omega_max^2 <= 2 z k_eff / m_min (Gershgorin, z = 12 springs per particle, k_eff the larger of

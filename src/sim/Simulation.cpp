@@ -413,11 +413,20 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
     settleBonds();
 }
 
+bool Simulation::foldBuffersFit(long long freeBytes, long long particles) {
+  return freeBytes < 0 ||
+         freeBytes >= particles * (3 * (long long)sizeof(double[3]) + kFoldRoomBytesPerParticle) + kFoldRoomFixedBytes;
+}
+
 bool Simulation::foldBuffersReady() {
   const size_t n = particles_.x.extent(0);
   if (foldX_.extent(0) == n)
     return true;
   // 72 bytes a particle: where the device has no room for them, the steps close in place.
+  if (!foldBuffersFit(deviceBytesFree(), (long long)n)) {
+    foldUnavailable_ = true;
+    return false;
+  }
   try {
     foldX_ = Vec3View("icedem::x_folded", n);
     foldV_ = Vec3View("icedem::v_folded", n);

@@ -203,6 +203,16 @@ public:
   static long long deviceBytesFree();
   /// Host memory available (MemAvailable), -1 where unknown.
   static long long hostBytesFree();
+  /// Whether the folded buffers of `particles` (72 B each) fit in `freeBytes` of device memory
+  /// beside the room that the steps after may take (kFoldRoomBytesPerParticle and
+  /// kFoldRoomFixedBytes); a negative `freeBytes` (unknown) fits.
+  static bool foldBuffersFit(long long freeBytes, long long particles);
+  /// What a sort and a contact-list rebuild may add to the held state (a sheet of 1e6 particles and
+  /// more, its fields of slots sorted one slot at a time: 52 B a particle measured), and contact
+  /// rows grown by four slots in rubble (128 B): left free beside the folded buffers, so that a
+  /// card filled by a sheet runs its steps in place rather than fail at a later sort. Fields of at
+  /// most 16 MiB are sorted whole (kFoldRoomFixedBytes: two of them).
+  static constexpr long long kFoldRoomBytesPerParticle = 180, kFoldRoomFixedBytes = 32ll << 20;
 
   KernelTimers &timers() { return timers_; }
   const KernelTimers &timers() const { return timers_; }
