@@ -75,7 +75,7 @@ int main(int argc, char **argv) {
   benchCmd
       ->add_option("--fold", bench.fold,
                    "the kernel launched ahead also closing (water, kick, drift) the particles away from the walls: "
-                   "auto (the engine's choice: from 20 000 particles on a GPU, every size on a host backend), on "
+                   "auto (the engine's choice: from 25 000 particles on a GPU, every size on a host backend), on "
                    "(every size) or off (results identical)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "on", "off"}));

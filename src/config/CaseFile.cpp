@@ -123,7 +123,7 @@ void describeRun(RunConfig &r, Table &t) {
   t.str("folded_close", r.foldedClose, {"auto", "on", "off"},
         "whether the bond and contact kernel launched ahead (run.forces_ahead) also does the water, kick and drift "
         "of the particles away from the walls, leaving the next closing kernel the particles within reach of a "
-        "wall: the engine's choice (from 20 000 owned particles on a GPU, every size on a host backend), on at "
+        "wall: the engine's choice (from 25 000 owned particles on a GPU, every size on a host backend), on at "
         "every size, or off (every choice gives the same result bit for bit)");
   t.vec3("gravity", r.gravity, "gravitational acceleration [m/s^2]");
   t.num("checkpoint_interval", r.checkpointInterval, atLeast(0),

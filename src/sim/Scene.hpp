@@ -96,11 +96,11 @@ struct SimParams {
   int bondTurnsFrom = kDeviceMemory ? 50000 : 0;
   /// A bond and contact kernel launched ahead also closes (water, kick, drift) the particles
   /// without a wall-list entry, and the next closing kernel only the listed ones (FoldedMotion),
-  /// from this many owned particles on. On a GPU the crossover measured lies between 1e4 particles
-  /// (a loss: the closing kernel's length is set by its listed particles' wall contacts) and 3e4
-  /// (docs/performance.md); a host backend folds at every size, so the CPU tests run it. The same
-  /// bits on a host backend; on a GPU the folded kernel fuses a*b+c into one rounding in other
-  /// places than the closing kernel does (with nvcc's -fmad=false the same bits there too).
+  /// from this many owned particles on (run.folded_close). On a GPU the crossover measured lies
+  /// between 20 060 particles (a loss: the closing kernel's length is set by its listed particles'
+  /// wall contacts) and 30 144 (docs/performance.md); a host backend folds at every size, so the
+  /// CPU tests run it. No effect on results: the closing arithmetic is rounded product by product
+  /// (mulRn), so the kernels give the same bits on a GPU too.
   int foldedCloseFrom = kDeviceMemory ? 25000 : 0;
 };
 
