@@ -62,13 +62,27 @@ KOKKOS_FORCEINLINE_FUNCTION void storeSlotState(const BondState &bs, int i, int 
   bs.twist(i, s) = StateReal(state.twist);
 }
 
+/// \brief A mirror slot that names none: the bond's partner is a ghost, or its rows were not
+/// paired (BondState::mirror's empty value).
+constexpr unsigned char kNoMirror = 255;
+
 /// \brief One bond slot's part of the bond kernel: evaluates the bond in slot s of particle i's
 /// row if this row is the one that evaluates it. Returns false at the row's first empty slot.
+///
+/// With `lowerRows`, the new state of a bond between two owned particles whose rows are paired (a
+/// mirror slot) goes into its lower-id particle's row alone, and the force and torque on each end
+/// into both rows as before: the lower-id rows then hold the bonds' current state
+/// (BondRowsCurrent::Lower; settleBondRows copies it into the other rows before the state is
+/// read), and the partner's row takes 48 bytes a bond instead of 104. A bond that breaks leaves
+/// both rows the state it was evaluated from, as writing both rows does. (Leaving the partner's
+/// force and torque in the lower-id row too, for the contact kernel to read there, made the
+/// contact kernel's reads of the partner's row cost more than the writes saved.)
 struct BondSlotKernel {
   ParticleState ps;
   BondState bs;
   BondLaw law;
   double dt;
+  bool lowerRows = false;
 
   KOKKOS_FORCEINLINE_FUNCTION bool operator()(int i, int s) const {
     const int j = bs.partner(i, s);
@@ -79,6 +93,22 @@ struct BondSlotKernel {
       return true; // j's own evaluation writes this row
     if (!bs.intact(i, s))
       return true;
+    if (lowerRows && !ghost && bs.mirror(i, s) != kNoMirror) {
+      const int m = bs.mirror(i, s);
+      const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, true);
+      if (r.broken) {
+        bs.intact(i, s) = 0;
+        bs.intact(j, m) = 0;
+        storeSlotState(bs, j, m, loadSlotState(bs, i, s)); // the state it was evaluated from
+        return true;
+      }
+      storeSlotState(bs, i, s, r.state);
+      store3(bs.force, i, s, r.forceOnA);
+      store3(bs.torque, i, s, r.torqueOnA);
+      store3(bs.force, j, m, -r.forceOnA);
+      store3(bs.torque, j, m, r.torqueOnB);
+      return true;
+    }
     const int m = ghost ? -1 : mirrorSlot(bs, j, i);
     const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
     if (r.broken) {
@@ -103,10 +133,6 @@ struct BondSlotKernel {
     return true;
   }
 };
-
-/// \brief A mirror slot that names none: the bond's partner is a ghost, or its rows were not
-/// paired (BondState::mirror's empty value).
-constexpr unsigned char kNoMirror = 255;
 
 /// \brief How the fused kernel reads and writes the incremental state of a bond between two owned
 /// particles, whose two rows hold it twice. Own: each end reads its own row and writes its new
@@ -260,9 +286,9 @@ inline void settleBondRows(const ParticleState &ps, const BondState &bs, BondRow
 /// a GPU six times the threads), KernelItems::Particle makes an item of each particle, which walks
 /// its row (the CPUs' choice: a particle's operands are read once).
 inline void computeBondForces(const ParticleState &ps, const BondState &bs, const BondLaw &law, double dt,
-                              KernelItems items) {
+                              KernelItems items, bool lowerRows = false) {
   const int cap = bs.capacity, n = ps.nOwned;
-  const BondSlotKernel slot{ps, bs, law, dt};
+  const BondSlotKernel slot{ps, bs, law, dt, lowerRows};
   if (items == KernelItems::Slot) {
     Kokkos::parallel_for(
         "icedem::bonds",

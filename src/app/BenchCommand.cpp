@@ -41,15 +41,15 @@ std::string csvQuoted(const std::string &text) {
 /// partner reads assumed to hit the cache, which a sorted sheet mostly does): a lower bound of the
 /// traffic, so the bandwidth it gives is an effective one. Each bond is evaluated once (from its
 /// lower-id particle: half the intact rows) and writes its state and its force and torque into
-/// both rows; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row is
-/// evaluated from its own particle and writes only its own state, and no bond forces go through
-/// memory; in turns (`turns`, one rank: BondTurn) both ends read the state from one row and one
-/// of them writes the other, so a bond's state is read and written once a step, and each slot
-/// reads its mirror slot. A candidate without an intact bond reads its history, and writes it only while it
-/// touches (`touching`: the mean number of such candidates a particle; one apart keeps its zero).
-/// With the wall list (ClosingItems::WallList) a particle reads its list entry instead of its wall
-/// histories; the listed particles' wall work is left out (a small fraction of a sheet). With the
-/// next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back;
+/// both rows (on one rank, `turns`, its state into the lower-id row alone, found through the
+/// mirror slot); the contact kernel sums the rows. Fused
+/// (KernelItems::Fused): every intact row is evaluated from its own particle and writes only its own state, and no bond
+/// forces go through memory; in turns (`turns`, one rank: BondTurn) both ends read the state from one row and one of
+/// them writes the other, so a bond's state is read and written once a step, and each slot reads its mirror slot. A
+/// candidate without an intact bond reads its history, and writes it only while it touches (`touching`: the mean number
+/// of such candidates a particle; one apart keeps its zero). With the wall list (ClosingItems::WallList) a particle
+/// reads its list entry instead of its wall histories; the listed particles' wall work is left out (a small fraction of
+/// a sheet). With the next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back;
 /// folded (`folds`: FoldedMotion) the bond and contact kernel closes the particles without a wall
 /// entry itself (their xRef and entry read, x v w written to the folded buffers), and the closing
 /// kernel takes only the listed ones (left out as above).
@@ -63,12 +63,17 @@ double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, 
   const double own = 3 * 24 + 3 * 8 + 4;                              // own x v w r m I id
   const double rows = bondSlots * (4 + 1);                            // partner, intact of every slot
   const double turn = turns ? 1 + bondState : 2 * bondState; // per slot: mirror, half a read and a write; or both
-  const double bonds = fused ? own + rows + intactBondsPerParticle * (8 + turn) // rest length, state
-                             : own + rows +
-                                   0.5 * intactBondsPerParticle *
-                                       (8 + bondState   // rest length, state read
-                                        + 2 * bondState // state into both rows
-                                        + 2 * 48);      // force and torque into both rows
+  const double bonds = fused   ? own + rows + intactBondsPerParticle * (8 + turn) // rest length, state
+                       : turns ? own + rows +
+                                     0.5 * intactBondsPerParticle *
+                                         (8 + 1 + bondState // rest length, mirror, state read
+                                          + bondState       // state into the lower-id row
+                                          + 2 * 48)         // force and torque into both rows
+                               : own + rows +
+                                     0.5 * intactBondsPerParticle *
+                                         (8 + bondState   // rest length, state read
+                                          + 2 * bondState // state into both rows
+                                          + 2 * 48);      // force and torque into both rows
   // A candidate joined by an intact bond has no history to read or write (it is zero).
   const double unbonded = candidates > intactBondsPerParticle ? candidates - intactBondsPerParticle : 0.0;
   const double contacts = 4 + candidates * 4 + (unbonded + touching) * 3 * R   // count; partner; history r, w
@@ -257,8 +262,8 @@ int benchMain(const BenchOptions &o, const char *argv0) {
       const double pps = n * o.steps / seconds, bps = bonds * o.steps / seconds;
       const double traffic = trafficBytesPerParticle(
           sim.bondCapacity(), 2.0 * bonds / n, sim.meanContactCandidates(), sim.meanTouchingCandidates(), o.batch,
-          sim.kernelItems() == KernelItems::Fused, sim.takesBondTurns(), resolveClosingItems(sim.closingItems()),
-          params.fusedDrift, sim.launchesForcesAhead(), sim.foldsClosing());
+          sim.kernelItems() == KernelItems::Fused, sim.takesBondTurns() || sim.writesLowerBondRows(),
+          resolveClosingItems(sim.closingItems()), params.fusedDrift, sim.launchesForcesAhead(), sim.foldsClosing());
       const double stateB = comm.sum(double(sim.stateBytes())) / n; // every rank's share, ghosts included
       const double deviceB = before >= 0 && used >= 0 ? comm.sum(double(used - before)) / n : stateB;
       const double gbps = traffic * pps / 1e9;

@@ -313,8 +313,14 @@ void Simulation::computeForces(double atTime, bool kick, bool driftAhead, bool f
                                     wallItems, RebuildGuard{nullptr, 0.0, word, nextFlag}, takeBondTurn());
       });
     } else {
-      settleBonds(); // the bond kernel reads and writes both rows
-      timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items); });
+      // On one rank the bond kernel writes each bond's new state into its lower-id row alone,
+      // which then holds the current state; otherwise it reads and writes both rows.
+      const bool lowerRows = writesLowerBondRows();
+      if (!lowerRows || bondRows_ == BondRowsCurrent::Higher)
+        settleBonds();
+      timers_.time("icedem::bonds", [&] { computeBondForces(particles_, bonds_, params_.bond, dt, items, lowerRows); });
+      if (lowerRows)
+        bondRows_ = BondRowsCurrent::Lower;
       timers_.time("icedem::contacts",
                    [&] { computeContactForces(law, particles_, bonds_, contacts_, params_.particleContact, dt); });
       if (listed)

@@ -180,6 +180,9 @@ public:
   bool takesBondTurns() const {
     return items_ == KernelItems::Fused && !distributed() && particles_.nOwned >= params_.bondTurnsFrom;
   }
+  /// Whether the bond kernel writes the new state of each bond between owned particles into its
+  /// lower-id row alone (BondSlotKernel::lowerRows; the bond kernel's items, one rank).
+  bool writesLowerBondRows() const { return items_ != KernelItems::Fused && !distributed(); }
   /// Whether a step after which nothing reads the state launches the next step's bonds and
   /// contacts ahead (SimParams::forcesAhead, the fused kernel and drift, one rank; not while the
   /// kernel timers fence each kernel).
