@@ -40,19 +40,20 @@ std::string csvQuoted(const std::string &text) {
 /// incremental bond and contact state in StateReal, each array element read or written once;
 /// partner reads assumed to hit the cache, which a sorted sheet mostly does): a lower bound of the
 /// traffic, so the bandwidth it gives is an effective one. Each bond is evaluated once (from its
-/// lower-id particle: half the intact rows) and writes its state and its force and torque into
-/// both rows (on one rank, `turns`, its state into the lower-id row alone, found through the
-/// mirror slot); the contact kernel sums the rows. Fused
-/// (KernelItems::Fused): every intact row is evaluated from its own particle and writes only its own state, and no bond
-/// forces go through memory; in turns (`turns`, one rank: BondTurn) both ends read the state from one row and one of
-/// them writes the other, so a bond's state is read and written once a step, and each slot reads its mirror slot. A
-/// candidate without an intact bond reads its history, and writes it only while it touches (`touching`: the mean number
-/// of such candidates a particle; one apart keeps its zero). With the wall list (ClosingItems::WallList) a particle
-/// reads its list entry instead of its wall histories; the listed particles' wall work is left out (a small fraction of
-/// a sheet). With the next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f and t back;
-/// folded (`folds`: FoldedMotion) the bond and contact kernel closes the particles without a wall
-/// entry itself (their xRef and entry read, x v w written to the folded buffers), and the closing
-/// kernel takes only the listed ones (left out as above).
+/// lower-id particle: half the intact rows) and writes its force and torque into both rows, and its
+/// state into both rows too, or on one rank (`turns`) into the lower-id row alone, found through
+/// the mirror slot; the contact kernel sums the rows. Fused (KernelItems::Fused): every intact row
+/// is evaluated from its own particle and writes only its own state, and no bond forces go through
+/// memory; in turns (`turns`, one rank: BondTurn) both ends read the state from one row and one of
+/// them writes the other, so a bond's state is read and written once a step, and each slot reads
+/// its mirror slot. A candidate without an intact bond reads its history, and writes it only while
+/// it touches (`touching`: the mean number of such candidates a particle; one apart keeps its
+/// zero). With the wall list (ClosingItems::WallList) a particle reads its list entry instead of
+/// its wall histories; the listed particles' wall work is left out (a small fraction of a sheet).
+/// With the next bonds and contacts launched ahead (`ahead`) the closing kernel does not write f
+/// and t back; folded (`folds`: FoldedMotion) the bond and contact kernel closes the particles
+/// without a wall entry itself (their xRef and entry read, x v w written to the folded buffers),
+/// and the closing kernel takes only the listed ones (left out as above).
 double trafficBytesPerParticle(double bondSlots, double intactBondsPerParticle, double candidates, double touching,
                                int walls, bool fused, bool turns, ClosingItems closingForm, bool fusedDrift, bool ahead,
                                bool folds) {
