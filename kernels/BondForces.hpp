@@ -93,28 +93,17 @@ struct BondSlotKernel {
       return true; // j's own evaluation writes this row
     if (!bs.intact(i, s))
       return true;
-    if (lowerRows && !ghost && bs.mirror(i, s) != kNoMirror) {
-      const int m = bs.mirror(i, s);
-      const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, true);
-      if (r.broken) {
-        bs.intact(i, s) = 0;
-        bs.intact(j, m) = 0;
-        storeSlotState(bs, j, m, loadSlotState(bs, i, s)); // the state it was evaluated from
-        return true;
-      }
-      storeSlotState(bs, i, s, r.state);
-      store3(bs.force, i, s, r.forceOnA);
-      store3(bs.torque, i, s, r.torqueOnA);
-      store3(bs.force, j, m, -r.forceOnA);
-      store3(bs.torque, j, m, r.torqueOnB);
-      return true;
-    }
-    const int m = ghost ? -1 : mirrorSlot(bs, j, i);
+    // lowerRows: a paired partner row is found through its mirror slot and takes no new state.
+    const bool lower = lowerRows && !ghost && bs.mirror(i, s) != kNoMirror;
+    const int m = ghost ? -1 : lower ? int(bs.mirror(i, s)) : mirrorSlot(bs, j, i);
     const BondForce r = evaluateSlot(ps, bs, law, dt, i, s, j, iIsA);
     if (r.broken) {
       bs.intact(i, s) = 0;
-      if (m >= 0)
+      if (m >= 0) {
         bs.intact(j, m) = 0;
+        if (lower)
+          storeSlotState(bs, j, m, loadSlotState(bs, i, s)); // the state it was evaluated from
+      }
       return true;
     }
     storeSlotState(bs, i, s, r.state);
@@ -126,7 +115,8 @@ struct BondSlotKernel {
       store3(bs.torque, i, s, r.torqueOnB);
     }
     if (m >= 0) {
-      storeSlotState(bs, j, m, r.state);
+      if (!lower)
+        storeSlotState(bs, j, m, r.state);
       store3(bs.force, j, m, -r.forceOnA);
       store3(bs.torque, j, m, r.torqueOnB);
     }
