@@ -126,6 +126,27 @@ struct SlotContact {
   }
 };
 
+/// \brief What an evaluated slot leaves for particle i: its force and torque on i, its new history
+/// and whether that is stored, taken from a SlotContact at once. The marked slots' loop holds one
+/// of these while it evaluates the next slot: 9 values instead of the SlotContact's 15, which left
+/// the fused kernel 152 registers a thread instead of 136-140 (ptxas, sm_90). The same values and
+/// stores as SlotContact::storeAndAdd.
+struct SlotOutcome {
+  Vec3 f, t, history;
+  bool touching = false, store = false;
+  KOKKOS_INLINE_FUNCTION explicit SlotOutcome(const SlotContact &c)
+      : f(c.touching ? c.forceOnI() : Vec3{}), t(c.touching ? c.torqueOnI() : Vec3{}), history(c.r.history),
+        touching(c.touching), store(c.touching || !positiveZero(c.h)) {}
+  KOKKOS_INLINE_FUNCTION void storeAndAdd(const ContactState &cs, int i, int s, Vec3 &fi, Vec3 &ti) const {
+    if (store)
+      store3(cs.history, i, s, history);
+    if (touching) {
+      fi += f;
+      ti += t;
+    }
+  }
+};
+
 /// \brief The contact of particle i with the candidate j in its slot s, a pair without an intact
 /// bond (device code): writes the slot's new tangential history and, when the pair touches, the
 /// force and torque on i (true). A bonded pair has no contact history: its slot's history is zero
@@ -266,21 +287,23 @@ struct ParticleForces {
       while (left != 0u) {
         const int s1 = lowestSetBit(left);
         left &= left - 1u;
-        const SlotContact c1 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s1, cs.partner(i, s1));
+        const SlotOutcome c1(SlotContact::evaluate<Law>(ps, cs, law, dt, i, s1, cs.partner(i, s1)));
         if (left == 0u) {
           c1.storeAndAdd(cs, i, s1, f, t);
           break;
         }
         const int s2 = lowestSetBit(left);
         left &= left - 1u;
-        const SlotContact c2 = SlotContact::evaluate<Law>(ps, cs, law, dt, i, s2, cs.partner(i, s2));
+        const SlotOutcome c2(SlotContact::evaluate<Law>(ps, cs, law, dt, i, s2, cs.partner(i, s2)));
         c1.storeAndAdd(cs, i, s1, f, t);
         c2.storeAndAdd(cs, i, s2, f, t);
       }
     }
     for (int s = screened; s < count; ++s) {
       const int j = cs.partner(i, s);
-      if (bonds.intactBondTo(bs, i, j))
+      // Screened, the row held in registers is not kept past the screening pass for the few slots
+      // beyond it (the same answer from the row in memory): 8 registers fewer in the contact kernel.
+      if (Screened ? intactBondBetween(bs, i, j) : bonds.intactBondTo(bs, i, j))
         continue;
       Vec3 fc, tc;
       if (slotContact<Law>(ps, cs, law, dt, i, s, j, fc, tc)) {
