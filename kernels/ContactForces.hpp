@@ -85,7 +85,7 @@ KOKKOS_INLINE_FUNCTION ContactForce pairContact(const ParticleState &ps, const C
 }
 
 /// \brief A slot's contact evaluated, nothing stored yet (SlotContact::evaluate, then
-/// storeHistory, or storeAndAdd).
+/// storeHistory, or SlotOutcome).
 struct SlotContact {
   ContactForce r;
   Vec3 h; ///< the slot's history before
@@ -107,8 +107,9 @@ struct SlotContact {
   /// Stores the slot's new history. A pair apart gets a zero history (Vec3{}); where the slot
   /// holds those bits already, as it does from the step after the pair parted, the store is left
   /// out: the slot keeps the same bits.
+  KOKKOS_INLINE_FUNCTION bool storesHistory() const { return touching || !positiveZero(h); }
   KOKKOS_INLINE_FUNCTION void storeHistory(const ContactState &cs, int i, int s) const {
-    if (touching || !positiveZero(h))
+    if (storesHistory())
       store3(cs.history, i, s, r.history);
   }
   /// The force and torque on i of a touching pair.
@@ -116,27 +117,19 @@ struct SlotContact {
     return iIsA ? r.forceOnA : -r.forceOnA; // the exact negation: adding it is subtracting forceOnA
   }
   KOKKOS_INLINE_FUNCTION Vec3 torqueOnI() const { return iIsA ? r.torqueOnA : r.torqueOnB; }
-  /// Stores the slot's new history and, where the pair touches, adds its force and torque on i.
-  KOKKOS_INLINE_FUNCTION void storeAndAdd(const ContactState &cs, int i, int s, Vec3 &f, Vec3 &t) const {
-    storeHistory(cs, i, s);
-    if (touching) {
-      f += forceOnI();
-      t += torqueOnI();
-    }
-  }
 };
 
 /// \brief What an evaluated slot leaves for particle i: its force and torque on i, its new history
 /// and whether that is stored, taken from a SlotContact at once. The marked slots' loop holds one
 /// of these while it evaluates the next slot: 9 values instead of the SlotContact's 15, which left
 /// the fused kernel 152 registers a thread instead of 136-140 (ptxas, sm_90). The same values and
-/// stores as SlotContact::storeAndAdd.
+/// stores as SlotContact::storeHistory followed by adding its force and torque.
 struct SlotOutcome {
   Vec3 f, t, history;
   bool touching = false, store = false;
   KOKKOS_INLINE_FUNCTION explicit SlotOutcome(const SlotContact &c)
       : f(c.touching ? c.forceOnI() : Vec3{}), t(c.touching ? c.torqueOnI() : Vec3{}), history(c.r.history),
-        touching(c.touching), store(c.touching || !positiveZero(c.h)) {}
+        touching(c.touching), store(c.storesHistory()) {}
   KOKKOS_INLINE_FUNCTION void storeAndAdd(const ContactState &cs, int i, int s, Vec3 &fi, Vec3 &ti) const {
     if (store)
       store3(cs.history, i, s, history);
