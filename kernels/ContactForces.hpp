@@ -104,10 +104,11 @@ struct SlotContact {
     c.r = pairContact<Law>(ps, law, a, b, c.h, dt, c.touching);
     return c;
   }
-  /// Stores the slot's new history. A pair apart gets a zero history (Vec3{}); where the slot
-  /// holds those bits already, as it does from the step after the pair parted, the store is left
-  /// out: the slot keeps the same bits.
+  /// Whether the slot's new history is stored. A pair apart gets a zero history (Vec3{}); where the
+  /// slot holds those bits already, as it does from the step after the pair parted, the store is
+  /// left out: the slot keeps the same bits.
   KOKKOS_INLINE_FUNCTION bool storesHistory() const { return touching || !positiveZero(h); }
+  /// Stores the slot's new history where storesHistory.
   KOKKOS_INLINE_FUNCTION void storeHistory(const ContactState &cs, int i, int s) const {
     if (storesHistory())
       store3(cs.history, i, s, r.history);
@@ -121,9 +122,9 @@ struct SlotContact {
 
 /// \brief What an evaluated slot leaves for particle i: its force and torque on i, its new history
 /// and whether that is stored, taken from a SlotContact at once. The marked slots' loop holds one
-/// of these while it evaluates the next slot: 9 values instead of the SlotContact's 15, which left
-/// the fused kernel 152 registers a thread instead of 136-140 (ptxas, sm_90). The same values and
-/// stores as SlotContact::storeHistory followed by adding its force and torque.
+/// of these while it evaluates the next slot: 9 values instead of the SlotContact's 15 (the fused
+/// kernel takes 136-140 registers a thread so, 152 holding the SlotContact; ptxas, sm_90). The same
+/// values and stores as SlotContact::storeHistory followed by adding its force and torque.
 struct SlotOutcome {
   Vec3 f, t, history;
   bool touching = false, store = false;
